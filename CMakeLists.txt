@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(granclock VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Cluster nodes that only compute build without OSMesa, FFmpeg and Cairo.
+option(GRANCLOCK_WITH_RENDER "Build the renderer, plots and movie encoder" ON)
+option(GRANCLOCK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(GRANCLOCK_TESTS "Build the tests" ON)
+option(GRANCLOCK_BENCH "Build the benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GranclockWarnings)
+
+if(GRANCLOCK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(sim)
+if(GRANCLOCK_WITH_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(sim/cli)
+
+if(GRANCLOCK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRANCLOCK_BENCH)
+  add_subdirectory(bench)
+endif()

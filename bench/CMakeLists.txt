@@ -1,0 +1,1 @@
+# Benchmarks: programs that print "name: value" lines; they are not tests.

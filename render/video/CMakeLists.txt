@@ -1,0 +1,2 @@
+# Placeholder until the library lands.
+add_library(granclock_video INTERFACE)

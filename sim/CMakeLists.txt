@@ -1,0 +1,6 @@
+# One library per concern; each has a small public header under include/granclock/.
+add_subdirectory(system)   # plain physical description shared by all (header only)
+add_subdirectory(scene)    # TOML scenes -> System, with key checking and --set overrides
+add_subdirectory(engine)   # the event-driven simulator
+add_subdirectory(runfile)  # HDF5 run files: parameters, counts, frames, checkpoints
+add_subdirectory(flux)     # the paper's flux model (ODEs) beside the simulator

@@ -1,0 +1,15 @@
+# The one thin command-line program on top of the libraries.
+find_package(CLI11 REQUIRED)
+set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp)
+if(GRANCLOCK_WITH_RENDER)
+  list(APPEND cli_sources cmd_render.cpp)
+endif()
+add_executable(granclock ${cli_sources})
+target_link_libraries(granclock PRIVATE granclock_engine granclock_scene granclock_runfile
+                                        granclock_flux CLI11::CLI11)
+if(GRANCLOCK_WITH_RENDER)
+  target_compile_definitions(granclock PRIVATE GRANCLOCK_WITH_RENDER=1)
+  target_link_libraries(granclock PRIVATE granclock_render granclock_video granclock_plot)
+endif()
+target_compile_definitions(granclock PRIVATE GRANCLOCK_VERSION="${PROJECT_VERSION}")
+granclock_warnings(granclock)

@@ -1,0 +1,41 @@
+// A scene: the physical system, the first state and what the run should write.
+#pragma once
+
+#include "granclock/scene_reader.hpp"
+#include "granclock/system.hpp"
+
+#include <string>
+
+namespace granclock {
+
+// What a run computes and stores. An interval of 0 means "not asked for".
+struct Outputs {
+    double duration = 2000.0;          // simulated time, in sqrt(r1/g)
+    double count_interval = 1.0;       // sampling of N_{i,l}, N_{i,r}
+    double frame_interval = 0.0;       // positions of all spheres
+    double energy_interval = 0.0;      // total energy samples
+    double checkpoint_interval = 0.0;  // full state (always one at the end)
+    std::string file;                  // run file; empty: out/<name>.h5
+};
+
+struct EngineOptions {
+    double cell_size = 0.0;      // 0: chosen from the largest contact distance
+    double rebase_interval = 50; // how often times are re-expressed from a new origin
+};
+
+struct Scene {
+    std::string name = "scene";
+    System system;
+    InitialState initial;
+    Outputs outputs;
+    EngineOptions engine;
+};
+
+// Reads the keys of the simulator's tables ([container], [small], [large],
+// [collisions], [drive], [initial], [output], [engine]) and checks them together.
+Scene read_scene(SceneReader& reader);
+
+// The default scene compiled into the binary: Fig. 2(a2), Psi = 19, N = 400, V_b = 0.72.
+const std::string& default_scene_text();
+
+} // namespace granclock

@@ -1,0 +1,148 @@
+#include "granclock/scene.hpp"
+
+namespace granclock {
+namespace {
+
+Container read_container(SceneReader& r) {
+    Container c;
+    c.compartment_width = r.number("container.compartment_width", c.compartment_width, positive());
+    c.depth = r.number("container.depth", c.depth, positive());
+    c.height = r.number("container.height", c.height, positive());
+    c.hole_width = r.number("container.hole_width", c.hole_width, positive());
+    c.hole_height = r.number("container.hole_height", c.hole_height, positive());
+    c.hole_center_y = r.number("container.hole_center_y", 0.5 * c.depth);
+    c.hole_center_z = r.number("container.hole_center_z", c.hole_center_z);
+    if (c.hole_y_min() < 0 || c.hole_y_max() > c.depth)
+        throw r.error("container.hole_width",
+                      "the hole (y from " + std::to_string(c.hole_y_min()) + " to " +
+                          std::to_string(c.hole_y_max()) + ") must lie within the wall, y in [0, " +
+                          std::to_string(c.depth) + "]");
+    if (c.hole_z_min() < 0 || c.hole_z_max() > c.height)
+        throw r.error("container.hole_height",
+                      "the hole (z from " + std::to_string(c.hole_z_min()) + " to " +
+                          std::to_string(c.hole_z_max()) + ") must lie within the wall, z in [0, " +
+                          std::to_string(c.height) + "]");
+    return c;
+}
+
+Species read_species(SceneReader& r, const std::string& table, const Species& fallback) {
+    Species s;
+    s.radius = r.number(table + ".radius", fallback.radius, positive());
+    // Same material by default: mass scales with volume (m1 = 1 at r1 = 1).
+    s.mass = r.number(table + ".mass", s.radius * s.radius * s.radius, positive());
+    s.count = static_cast<int>(r.integer(table + ".count", fallback.count, 0, 10'000'000));
+    return s;
+}
+
+Drive read_drive(SceneReader& r) {
+    Drive d;
+    const std::string kind =
+        r.text("drive.kind", "zero-amplitude", {"zero-amplitude", "saw-tooth", "thermal"});
+    d.kind = kind == "saw-tooth" ? DriveKind::SawTooth
+             : kind == "thermal" ? DriveKind::Thermal
+                                 : DriveKind::ZeroAmplitude;
+    d.vb = r.number("drive.vb", d.vb, non_negative());
+    d.amplitude = r.number("drive.amplitude", d.kind == DriveKind::SawTooth ? 0.1 : 0.0,
+                           non_negative());
+    d.temperature = r.number("drive.temperature", d.temperature, positive());
+    if (d.kind == DriveKind::SawTooth && (d.amplitude <= 0 || d.vb <= 0))
+        throw r.error("drive.amplitude",
+                      "a saw-tooth floor needs amplitude > 0 and vb > 0 (use kind = "
+                      "\"zero-amplitude\" for the A -> 0 limit)");
+    return d;
+}
+
+Restitution read_restitution(SceneReader& r) {
+    Restitution e;
+    e.particle = r.number("collisions.particle_restitution", e.particle, unit_interval());
+    e.wall = r.number("collisions.wall_restitution", e.wall, unit_interval());
+    e.contact_duration = r.number("collisions.contact_duration", 1e-4, non_negative());
+    return e;
+}
+
+InitialState read_initial(SceneReader& r, const System& system) {
+    InitialState s;
+    s.left_fraction[kSmall] = r.number("initial.small_left_fraction", 0.5, unit_interval());
+    s.left_fraction[kLarge] = r.number("initial.large_left_fraction", 0.5, unit_interval());
+    s.temperature = r.number("initial.temperature", 1.0, non_negative());
+    s.fill_height = r.number("initial.fill_height", 0.0,
+                             {0.0, system.container.height, false, false});
+    s.seed = static_cast<std::uint64_t>(r.integer("initial.seed", 1, 0, 1L << 62));
+    return s;
+}
+
+Outputs read_outputs(SceneReader& r) {
+    Outputs o;
+    o.duration = r.number("output.duration", o.duration, positive());
+    o.count_interval = r.number("output.count_interval", o.count_interval, non_negative());
+    o.frame_interval = r.number("output.frame_interval", 0.0, non_negative());
+    o.energy_interval = r.number("output.energy_interval", 0.0, non_negative());
+    o.checkpoint_interval = r.number("output.checkpoint_interval", 0.0, non_negative());
+    o.file = r.text("output.file", "");
+    return o;
+}
+
+} // namespace
+
+Scene read_scene(SceneReader& r) {
+    Scene scene;
+    scene.name = r.text("name", "scene");
+    scene.system.container = read_container(r);
+    scene.system.species[kSmall] = read_species(r, "small", {1.0, 1.0, 380});
+    scene.system.species[kLarge] = read_species(r, "large", {2.0, 8.0, 20});
+    if (scene.system.particle_count() == 0)
+        throw r.error("small.count", "the scene holds no spheres: give small.count or "
+                                     "large.count > 0");
+    scene.system.restitution = read_restitution(r);
+    scene.system.drive = read_drive(r);
+    scene.system.gravity = r.number("gravity", 1.0, positive());
+    scene.initial = read_initial(r, scene.system);
+    scene.outputs = read_outputs(r);
+    scene.engine.cell_size = r.number("engine.cell_size", 0.0, non_negative());
+    scene.engine.rebase_interval =
+        r.number("engine.rebase_interval", scene.engine.rebase_interval, positive());
+    const double largest = 2.0 * scene.system.max_radius();
+    if (scene.engine.cell_size != 0 && scene.engine.cell_size < largest)
+        throw r.error("engine.cell_size", "must be 0 (automatic) or at least the largest "
+                                          "contact distance " + std::to_string(largest));
+    const Container& c = scene.system.container;
+    if (largest >= c.hole_width || largest >= c.hole_height)
+        throw r.error("large.radius", "spheres of diameter " + std::to_string(largest) +
+                                          " cannot pass the hole; make it larger than that");
+    return scene;
+}
+
+const std::string& default_scene_text() {
+    // Fig. 2(a2) of the paper: Psi = 19, N = 400, V_b = 0.72, where it reports oscillation.
+    static const std::string text = R"(# Embedded default scene: the paper's Fig. 2(a2).
+name = "default-psi19-vb0.72"
+
+[small]
+radius = 1.0
+count = 380
+
+[large]
+radius = 2.0
+count = 20
+
+[drive]
+kind = "zero-amplitude"
+vb = 0.72
+
+[collisions]
+particle_restitution = 0.9
+wall_restitution = 0.9
+
+[initial]
+small_left_fraction = 0.5
+large_left_fraction = 0.5
+seed = 1
+
+[output]
+duration = 20000.0
+count_interval = 1.0
+)";
+    return text;
+}
+
+} // namespace granclock

@@ -1,0 +1,2 @@
+add_library(granclock_system INTERFACE)
+target_include_directories(granclock_system INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

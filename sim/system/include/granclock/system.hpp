@@ -1,0 +1,86 @@
+// The physical system as every part of granclock sees it (SPEC.md: units r1, m1,
+// sqrt(r1/g)). Plain data only: the scene reader fills it, the simulator, the flux
+// model and the renderer read it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace granclock {
+
+inline constexpr int kSmall = 0; // species index of the small spheres (paper's i = 1)
+inline constexpr int kLarge = 1; // species index of the large spheres (paper's i = 2)
+
+struct Species {
+    double radius = 1.0;
+    double mass = 1.0;
+    int count = 0;
+};
+
+// Two compartments side by side along x, joined by a rectangular hole in a
+// zero-thickness divider at x = compartment_width.
+struct Container {
+    double compartment_width = 50.0; // x extent of each compartment
+    double depth = 50.0;             // y extent
+    double height = 150.0;           // z of the closed ceiling
+    double hole_width = 30.0;        // along y
+    double hole_height = 30.0;       // along z
+    double hole_center_y = 25.0;
+    double hole_center_z = 50.0;
+
+    double length() const { return 2.0 * compartment_width; }
+    double divider_x() const { return compartment_width; }
+    double hole_y_min() const { return hole_center_y - 0.5 * hole_width; }
+    double hole_y_max() const { return hole_center_y + 0.5 * hole_width; }
+    double hole_z_min() const { return hole_center_z - 0.5 * hole_height; }
+    double hole_z_max() const { return hole_center_z + 0.5 * hole_height; }
+    double floor_area() const { return compartment_width * depth; }
+};
+
+enum class DriveKind {
+    ZeroAmplitude, // floor fixed at z = 0, every hit gives the saw-tooth kick (default)
+    SawTooth,      // floor rises at v_b from 0 to A, then drops back at once
+    Thermal,       // floor at z = 0 re-emits from a wall Maxwellian at temperature T
+};
+
+struct Drive {
+    DriveKind kind = DriveKind::ZeroAmplitude;
+    double vb = 0.72;         // paper's V_b in units of sqrt(4 g r1)
+    double amplitude = 0.0;   // saw-tooth amplitude A (SawTooth only)
+    double temperature = 1.0; // wall temperature k_B T in m1 g r1 (Thermal only)
+
+    double floor_speed() const { return 2.0 * vb; } // v_b in simulation units
+    double period() const { return amplitude / floor_speed(); }
+};
+
+struct Restitution {
+    double particle = 0.9;        // particle-particle
+    double wall = 0.9;            // particle-wall (floor, walls, divider, ceiling)
+    double contact_duration = 0;  // t_c of the TC model; 0 switches it off
+};
+
+struct System {
+    Container container;
+    std::array<Species, 2> species{Species{1.0, 1.0, 380}, Species{2.0, 8.0, 20}};
+    Restitution restitution;
+    Drive drive;
+    double gravity = 1.0;
+
+    int particle_count() const { return species[0].count + species[1].count; }
+    double max_radius() const;
+};
+
+inline double System::max_radius() const {
+    return species[0].radius > species[1].radius ? species[0].radius : species[1].radius;
+}
+
+// How the first state is drawn (engine: initial placement).
+struct InitialState {
+    std::array<double, 2> left_fraction{0.5, 0.5}; // share of each species put on the left
+    double temperature = 1.0;                      // Maxwellian k_B T of the first velocities
+    double fill_height = 0.0;                      // top of the placement region; 0 = automatic
+    std::uint64_t seed = 1;
+};
+
+} // namespace granclock

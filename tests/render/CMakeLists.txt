@@ -1,0 +1,1 @@
+# Tests of granclock_render land here.
