@@ -1,1 +1,7 @@
 # Benchmarks: programs that print "name: value" lines; they are not tests.
+add_subdirectory(engine)
+add_subdirectory(flux)
+if(GRANCLOCK_WITH_RENDER)
+  add_subdirectory(render)
+  add_subdirectory(video)
+endif()

@@ -1,4 +1,5 @@
 # Drawing: one library per concern, each with a small public header.
+add_subdirectory(image)  # the RGBA Image type shared by the three below
 add_subdirectory(gl)     # OSMesa off-screen renderer of frames (granclock_render)
 add_subdirectory(plot)   # Cairo/Pango plots: count series, flow diagrams, orbits (granclock_plot)
 add_subdirectory(video)  # FFmpeg movie encoder and frame layout (granclock_video)

@@ -1,0 +1,1 @@
+# Benchmark of granclock_flux lands here.

@@ -1,0 +1,1 @@
+# Benchmark of granclock_render lands here.

@@ -1,0 +1,2 @@
+add_library(granclock_image INTERFACE)
+target_include_directories(granclock_image INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
