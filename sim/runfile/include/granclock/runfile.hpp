@@ -1,0 +1,84 @@
+// Run files: one HDF5 file per run, readable with h5py or h5dump without granclock.
+// The layout is documented in docs/runfile.md.
+#pragma once
+
+#include "granclock/scene.hpp"
+#include "granclock/simulator.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace granclock {
+
+// What a run file says about the run as a whole (written once, at creation).
+struct RunHeader {
+    std::string program_version;
+    std::string scene_source; // the path it came from, or "<embedded>"
+    std::string scene_text;   // the scene with every --set applied (SceneReader::resolved_text)
+    Scene scene;              // every resolved parameter, stored as attributes too
+    std::vector<std::uint8_t> species; // per particle, kSmall or kLarge (frames refer to it)
+};
+
+// A frame: all sphere centres at one time.
+struct FrameData {
+    double time = 0;
+    double floor_height = 0;
+    std::vector<float> positions; // 3 per particle, x y z, in RunHeader::species order
+};
+
+class RunWriter {
+  public:
+    // Starts a new run file. While the run goes on the data live in `path + ".partial"`,
+    // flushed at every checkpoint so that a killed run leaves a readable file there;
+    // finish() renames it to `path`. Missing parent folders are made.
+    static RunWriter create(const std::string& path, const RunHeader& header);
+    // Reopens a finished (`path`) or killed (`path + ".partial"`) run to continue it from
+    // its last checkpoint: series samples later than the checkpoint's time are dropped.
+    static RunWriter resume(const std::string& path);
+    RunWriter(RunWriter&&) noexcept;
+    RunWriter& operator=(RunWriter&&) noexcept;
+    ~RunWriter(); // without finish(): flushes and leaves the .partial file
+
+    void append_counts(const Counts& counts);
+    void append_energy(const Energy& energy);
+    void append_frame(const FrameData& frame);
+    // Replaces the previous checkpoint and flushes the file.
+    void write_checkpoint(const EngineState& state);
+    void write_event_stats(const EventStats& stats, double wall_seconds);
+    // Flushes, closes and renames the file to its final path.
+    void finish();
+
+    const RunHeader& header() const;
+    const std::string& final_path() const;
+
+  private:
+    struct Impl;
+    explicit RunWriter(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+class RunReader {
+  public:
+    // Opens `path` (or, if only that exists, `path + ".partial"`). Throws InputError
+    // naming the file when it is missing or not a granclock run.
+    explicit RunReader(const std::string& path);
+    RunReader(RunReader&&) noexcept;
+    RunReader& operator=(RunReader&&) noexcept;
+    ~RunReader();
+
+    const RunHeader& header() const;
+    std::vector<Counts> counts() const;
+    std::vector<Energy> energies() const;
+    std::size_t frame_count() const;
+    std::vector<double> frame_times() const;
+    FrameData frame(std::size_t index) const;
+    bool has_checkpoint() const;
+    EngineState checkpoint() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace granclock
