@@ -1,3 +1,18 @@
-# Placeholder until the library lands.
-add_library(granclock_flux INTERFACE)
-target_include_directories(granclock_flux INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The paper's flux model: ODEs for the populations, their fixed points, attractors and
+# scans (Boost.Odeint for time integration), plus its output files (HDF5, CSV).
+find_package(Boost 1.74 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json REQUIRED)
+
+# Boost 1.74's uBLAS (needed by the Rosenbrock stepper) does not compile as C++20.
+add_library(granclock_flux_stiff OBJECT src/stiff.cpp)
+set_target_properties(granclock_flux_stiff PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+target_include_directories(granclock_flux_stiff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(granclock_flux_stiff PRIVATE granclock_system Boost::boost)
+granclock_warnings(granclock_flux_stiff)
+
+add_library(granclock_flux src/model.cpp src/integrate.cpp src/attractor.cpp
+                           $<TARGET_OBJECTS:granclock_flux_stiff>)
+target_include_directories(granclock_flux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(granclock_flux PUBLIC granclock_system PRIVATE Boost::boost)
+granclock_warnings(granclock_flux)
