@@ -1,0 +1,354 @@
+#include "hdf5_wrap.hpp"
+
+#include "granclock/errors.hpp"
+
+#include <functional>
+#include <numeric>
+
+namespace granclock::h5 {
+namespace {
+
+// The first message of the current error stack, where the failure was detected.
+herr_t take_innermost(unsigned n, const H5E_error2_t* error, void* message) {
+    if (n == 0 && error->desc != nullptr) *static_cast<std::string*>(message) = error->desc;
+    return 0;
+}
+
+std::string innermost_hdf5_message() {
+    std::string message;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_innermost, &message);
+    H5Eclear2(H5E_DEFAULT);
+    return message;
+}
+
+Handle own(hid_t id, Handle::Closer close, const std::string& file, const std::string& object,
+           const std::string& what) {
+    if (id < 0) fail(file, object, what);
+    return Handle(id, close);
+}
+
+void check(herr_t status, const std::string& file, const std::string& object,
+           const std::string& what) {
+    if (status < 0) fail(file, object, what);
+}
+
+// Variable-length UTF-8 strings: h5py reads them as str.
+Handle text_type(const std::string& file, const std::string& object) {
+    Handle type = own(H5Tcopy(H5T_C_S1), H5Tclose, file, object, "cannot make a string type");
+    check(H5Tset_size(type.get(), H5T_VARIABLE), file, object, "cannot make a string type");
+    check(H5Tset_cset(type.get(), H5T_CSET_UTF8), file, object, "cannot make a string type");
+    return type;
+}
+
+Handle simple_space(const std::vector<hsize_t>& shape, const std::vector<hsize_t>& max_shape,
+                    const std::string& file, const std::string& object) {
+    return own(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), max_shape.data()),
+               H5Sclose, file, object, "cannot make a dataspace");
+}
+
+} // namespace
+
+Handle& Handle::operator=(Handle&& other) noexcept {
+    if (this != &other) {
+        reset();
+        id_ = std::exchange(other.id_, H5I_INVALID_HID);
+        close_ = other.close_;
+    }
+    return *this;
+}
+
+void Handle::reset() {
+    if (id_ >= 0) close_(id_);
+    id_ = H5I_INVALID_HID;
+}
+
+QuietErrors::QuietErrors() {
+    H5Eget_auto2(H5E_DEFAULT, &previous_, &previous_data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+QuietErrors::~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, previous_, previous_data_); }
+
+void fail(const std::string& file, const std::string& object, const std::string& what) {
+    const std::string detail = innermost_hdf5_message();
+    throw RunError(file + ": " + object + ": " + what + (detail.empty() ? "" : " (" + detail + ")"));
+}
+
+template <>
+hid_t native_type<double>() {
+    return H5T_NATIVE_DOUBLE;
+}
+template <>
+hid_t native_type<float>() {
+    return H5T_NATIVE_FLOAT;
+}
+template <>
+hid_t native_type<std::int32_t>() {
+    return H5T_NATIVE_INT32;
+}
+template <>
+hid_t native_type<std::int64_t>() {
+    return H5T_NATIVE_INT64;
+}
+template <>
+hid_t native_type<std::uint8_t>() {
+    return H5T_NATIVE_UINT8;
+}
+template <>
+hid_t native_type<std::uint64_t>() {
+    return H5T_NATIVE_UINT64;
+}
+
+// ---- Group ---------------------------------------------------------------------------
+
+Group::Group(Handle handle, std::string file, std::string path)
+    : handle_(std::move(handle)), file_(std::move(file)), path_(std::move(path)) {}
+
+Group Group::create_file(const std::string& path) {
+    return Group(own(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                     path, "/", "cannot create the file"),
+                 path, "/");
+}
+
+Group Group::open_file(const std::string& path, bool writable) {
+    const unsigned flags = writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY;
+    return Group(own(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose, path, "/",
+                     "cannot open the file"),
+                 path, "/");
+}
+
+Group Group::create_group(const std::string& name) const {
+    const std::string path = path_of(name);
+    return Group(own(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Gclose, file_, path, "cannot create the group"),
+                 file_, path);
+}
+
+Group Group::open_group(const std::string& name) const {
+    const std::string path = path_of(name);
+    return Group(own(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), H5Gclose, file_, path,
+                     "cannot open the group"),
+                 file_, path);
+}
+
+Group Group::open_or_create_group(const std::string& name) const {
+    return contains(name) ? open_group(name) : create_group(name);
+}
+
+bool Group::contains(const std::string& name) const {
+    const htri_t found = H5Lexists(id(), name.c_str(), H5P_DEFAULT);
+    if (found < 0) fail(path_of(name), "cannot look the object up");
+    return found > 0;
+}
+
+bool Group::has_attribute(const std::string& name) const {
+    const htri_t found = H5Aexists(id(), name.c_str());
+    if (found < 0) fail(path_ + "@" + name, "cannot look the attribute up");
+    return found > 0;
+}
+
+void Group::flush_file() const {
+    check(H5Fflush(id(), H5F_SCOPE_GLOBAL), file_, path_, "cannot flush the file");
+}
+
+std::string Group::path_of(const std::string& name) const {
+    return path_ == "/" ? "/" + name : path_ + "/" + name;
+}
+
+hid_t Group::create_attribute(const std::string& name, hid_t type, Handle& attribute) const {
+    const std::string object = path_ + "@" + name;
+    Handle space = own(H5Screate(H5S_SCALAR), H5Sclose, file_, object, "cannot make a dataspace");
+    attribute = own(H5Acreate2(id(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                    H5Aclose, file_, object, "cannot create the attribute");
+    return attribute.get();
+}
+
+Handle Group::open_attribute(const std::string& name) const {
+    return own(H5Aopen(id(), name.c_str(), H5P_DEFAULT), H5Aclose, file_, path_ + "@" + name,
+               "cannot open the attribute");
+}
+
+template <class T>
+void Group::set_number(const std::string& name, T value) const {
+    Handle attribute;
+    if (has_attribute(name))
+        attribute = open_attribute(name);
+    else
+        create_attribute(name, native_type<T>(), attribute);
+    check(H5Awrite(attribute.get(), native_type<T>(), &value), file_, path_ + "@" + name,
+          "cannot write the attribute");
+}
+
+template <class T>
+T Group::number(const std::string& name) const {
+    T value{};
+    Handle attribute = open_attribute(name);
+    check(H5Aread(attribute.get(), native_type<T>(), &value), file_, path_ + "@" + name,
+          "cannot read the attribute as a number");
+    return value;
+}
+
+template void Group::set_number<double>(const std::string&, double) const;
+template void Group::set_number<std::int64_t>(const std::string&, std::int64_t) const;
+template void Group::set_number<std::uint64_t>(const std::string&, std::uint64_t) const;
+template double Group::number<double>(const std::string&) const;
+template std::int64_t Group::number<std::int64_t>(const std::string&) const;
+template std::uint64_t Group::number<std::uint64_t>(const std::string&) const;
+
+void Group::set_text(const std::string& name, const std::string& value) const {
+    const std::string object = path_ + "@" + name;
+    // A string of another length needs a new attribute; the old one's space is reused.
+    if (has_attribute(name))
+        check(H5Adelete(id(), name.c_str()), file_, object, "cannot replace the attribute");
+    Handle type = text_type(file_, object);
+    Handle attribute;
+    create_attribute(name, type.get(), attribute);
+    const char* chars = value.c_str();
+    check(H5Awrite(attribute.get(), type.get(), &chars), file_, object,
+          "cannot write the attribute");
+}
+
+std::string Group::text(const std::string& name) const {
+    const std::string object = path_ + "@" + name;
+    Handle attribute = open_attribute(name);
+    Handle stored = own(H5Aget_type(attribute.get()), H5Tclose, file_, object,
+                        "cannot read the attribute's type");
+    if (H5Tget_class(stored.get()) != H5T_STRING) fail(object, "is not a string");
+    if (H5Tis_variable_str(stored.get()) > 0) {
+        Handle type = text_type(file_, object);
+        char* chars = nullptr;
+        check(H5Aread(attribute.get(), type.get(), &chars), file_, object,
+              "cannot read the attribute");
+        std::string value = chars != nullptr ? chars : "";
+        H5free_memory(chars);
+        return value;
+    }
+    std::string value(H5Tget_size(stored.get()), '\0');
+    check(H5Aread(attribute.get(), stored.get(), value.data()), file_, object,
+          "cannot read the attribute");
+    return value.substr(0, value.find('\0'));
+}
+
+// ---- Dataset -------------------------------------------------------------------------
+
+Dataset::Dataset(Handle handle, std::string file, std::string path)
+    : handle_(std::move(handle)), file_(std::move(file)), path_(std::move(path)) {
+    Handle space = own(H5Dget_space(handle_.get()), H5Sclose, file_, path_,
+                       "cannot read the dataset's shape");
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 0) fail("cannot read the dataset's shape");
+    shape_.resize(static_cast<std::size_t>(rank));
+    H5Sget_simple_extent_dims(space.get(), shape_.data(), nullptr);
+}
+
+Dataset Dataset::create_rows(const Group& parent, const std::string& name, hid_t type,
+                             const std::vector<hsize_t>& row_shape, const RowStorage& storage) {
+    const std::string path = parent.path_of(name);
+    std::vector<hsize_t> shape{0}, max_shape{H5S_UNLIMITED}, chunk{storage.chunk_rows};
+    for (const hsize_t extent : row_shape) {
+        shape.push_back(extent);
+        max_shape.push_back(extent);
+        chunk.push_back(extent);
+    }
+    Handle space = simple_space(shape, max_shape, parent.file(), path);
+    Handle properties = own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, parent.file(), path,
+                            "cannot make dataset properties");
+    const hid_t p = properties.get();
+    check(H5Pset_chunk(p, static_cast<int>(chunk.size()), chunk.data()), parent.file(), path,
+          "cannot set the chunk shape");
+    if (storage.deflate_level > 0) {
+        check(H5Pset_shuffle(p), parent.file(), path, "cannot set the shuffle filter");
+        check(H5Pset_deflate(p, static_cast<unsigned>(storage.deflate_level)), parent.file(),
+              path, "cannot set deflate compression");
+    }
+    return Dataset(own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT, p,
+                                  H5P_DEFAULT),
+                       H5Dclose, parent.file(), path, "cannot create the dataset"),
+                   parent.file(), path);
+}
+
+void Dataset::write_array_raw(const Group& parent, const std::string& name,
+                              const std::vector<hsize_t>& shape, const void* data, hid_t type) {
+    const std::string path = parent.path_of(name);
+    if (parent.contains(name)) {
+        Dataset existing = open(parent, name);
+        if (existing.shape_ == shape) return existing.write_all_raw(data, type);
+        check(H5Ldelete(parent.id(), name.c_str(), H5P_DEFAULT), parent.file(), path,
+              "cannot replace the dataset");
+    }
+    Handle space = simple_space(shape, shape, parent.file(), path);
+    Dataset created(own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT,
+                                   H5P_DEFAULT, H5P_DEFAULT),
+                        H5Dclose, parent.file(), path, "cannot create the dataset"),
+                    parent.file(), path);
+    created.write_all_raw(data, type);
+}
+
+Dataset Dataset::open(const Group& parent, const std::string& name) {
+    const std::string path = parent.path_of(name);
+    return Dataset(own(H5Dopen2(parent.id(), name.c_str(), H5P_DEFAULT), H5Dclose, parent.file(),
+                       path, "cannot open the dataset"),
+                   parent.file(), path);
+}
+
+hsize_t Dataset::row_size() const {
+    if (shape_.empty()) return 1;
+    return std::accumulate(shape_.begin() + 1, shape_.end(), hsize_t{1}, std::multiplies<>());
+}
+
+void Dataset::write_all_raw(const void* data, hid_t type) const {
+    check(H5Dwrite(handle_.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file_, path_,
+          "cannot write the dataset");
+}
+
+Handle Dataset::select_rows(hsize_t first, hsize_t count) const {
+    Handle space = own(H5Dget_space(handle_.get()), H5Sclose, file_, path_,
+                       "cannot read the dataset's shape");
+    std::vector<hsize_t> start(shape_.size(), 0), extent = shape_;
+    start[0] = first;
+    extent[0] = count;
+    check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(),
+                              nullptr),
+          file_, path_, "cannot select rows");
+    return space;
+}
+
+void Dataset::append_raw(const void* data, hsize_t count, hid_t type) {
+    if (count == 0) return;
+    const hsize_t first = rows();
+    std::vector<hsize_t> grown = shape_;
+    grown[0] += count;
+    check(H5Dset_extent(handle_.get(), grown.data()), file_, path_, "cannot extend the dataset");
+    shape_ = grown;
+    Handle file_space = select_rows(first, count);
+    std::vector<hsize_t> memory_shape = shape_;
+    memory_shape[0] = count;
+    Handle memory_space = simple_space(memory_shape, memory_shape, file_, path_);
+    check(H5Dwrite(handle_.get(), type, memory_space.get(), file_space.get(), H5P_DEFAULT, data),
+          file_, path_, "cannot append rows");
+}
+
+void Dataset::truncate(hsize_t rows_kept) {
+    if (rows_kept >= rows()) return;
+    std::vector<hsize_t> shrunk = shape_;
+    shrunk[0] = rows_kept;
+    check(H5Dset_extent(handle_.get(), shrunk.data()), file_, path_,
+          "cannot shrink the dataset");
+    shape_ = shrunk;
+}
+
+void Dataset::read_raw(void* out, hsize_t first, hsize_t count, hid_t type) const {
+    if (shape_.empty()) fail("holds a single value, not rows");
+    if (first + count > rows())
+        fail("rows " + std::to_string(first) + " to " + std::to_string(first + count) +
+             " asked, the dataset holds " + std::to_string(rows()));
+    if (count == 0) return;
+    Handle file_space = select_rows(first, count);
+    std::vector<hsize_t> memory_shape = shape_;
+    memory_shape[0] = count;
+    Handle memory_space = simple_space(memory_shape, memory_shape, file_, path_);
+    check(H5Dread(handle_.get(), type, memory_space.get(), file_space.get(), H5P_DEFAULT, out),
+          file_, path_, "cannot read rows");
+}
+
+} // namespace granclock::h5

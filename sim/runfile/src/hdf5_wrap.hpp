@@ -1,0 +1,155 @@
+// Small RAII layer over the HDF5 C API: owned identifiers, groups with attributes, and
+// datasets of rows that grow along their first dimension. Every failure becomes a
+// RunError naming the file and the object.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace granclock::h5 {
+
+// Owns one HDF5 identifier and closes it with the matching H5?close.
+class Handle {
+  public:
+    using Closer = herr_t (*)(hid_t);
+    Handle() = default;
+    Handle(hid_t id, Closer close) : id_(id), close_(close) {}
+    Handle(Handle&& other) noexcept
+        : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
+    Handle& operator=(Handle&& other) noexcept;
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    ~Handle() { reset(); }
+
+    hid_t get() const { return id_; }
+    void reset();
+
+  private:
+    hid_t id_ = H5I_INVALID_HID;
+    Closer close_ = nullptr;
+};
+
+// Stops HDF5 from printing its error stack while alive: its failures are reported as
+// exceptions instead, with the innermost HDF5 message appended.
+class QuietErrors {
+  public:
+    QuietErrors();
+    ~QuietErrors();
+    QuietErrors(const QuietErrors&) = delete;
+    QuietErrors& operator=(const QuietErrors&) = delete;
+
+  private:
+    H5E_auto2_t previous_ = nullptr;
+    void* previous_data_ = nullptr;
+};
+
+// Throws RunError "<file>: <object>: <what> (<innermost HDF5 message>)".
+[[noreturn]] void fail(const std::string& file, const std::string& object,
+                       const std::string& what);
+
+// The memory type HDF5 uses for a C++ element type.
+template <class T>
+hid_t native_type();
+
+// A group (or a file's root group) and where it is, for error messages.
+class Group {
+  public:
+    Group(Handle handle, std::string file, std::string path);
+
+    static Group create_file(const std::string& path);
+    static Group open_file(const std::string& path, bool writable);
+    Group create_group(const std::string& name) const;
+    Group open_group(const std::string& name) const;
+    Group open_or_create_group(const std::string& name) const;
+
+    bool contains(const std::string& name) const;
+    bool has_attribute(const std::string& name) const;
+    std::vector<std::string> attribute_names() const;
+    void flush_file() const;
+
+    // Attributes are replaced when they exist already.
+    template <class T>
+    void set_number(const std::string& name, T value) const;
+    void set_text(const std::string& name, const std::string& value) const;
+    template <class T>
+    T number(const std::string& name) const;
+    std::string text(const std::string& name) const;
+
+    hid_t id() const { return handle_.get(); }
+    const std::string& file() const { return file_; }
+    std::string path_of(const std::string& name) const;
+    [[noreturn]] void fail(const std::string& object, const std::string& what) const {
+        h5::fail(file_, object, what);
+    }
+
+  private:
+    hid_t create_attribute(const std::string& name, hid_t type, Handle& attribute) const;
+    Handle open_attribute(const std::string& name) const;
+    Handle handle_;
+    std::string file_;
+    std::string path_;
+};
+
+// How a dataset of rows is stored: chunks of `chunk_rows` rows, optionally
+// deflate-compressed (with the shuffle filter, which helps floats compress).
+struct RowStorage {
+    hsize_t chunk_rows = 4096;
+    int deflate_level = 0; // 0: not compressed
+};
+
+// A dataset whose first dimension counts rows; a row has shape row_shape.
+class Dataset {
+  public:
+    // Extendible along the rows, starting empty.
+    static Dataset create_rows(const Group& parent, const std::string& name, hid_t type,
+                               const std::vector<hsize_t>& row_shape, const RowStorage& storage);
+    // Fixed shape, contiguous; rewritten in place when it exists with the same shape.
+    template <class T>
+    static void write_array(const Group& parent, const std::string& name,
+                            const std::vector<hsize_t>& shape, const T* data) {
+        write_array_raw(parent, name, shape, data, native_type<T>());
+    }
+    static Dataset open(const Group& parent, const std::string& name);
+
+    hsize_t rows() const { return shape_.empty() ? 0 : shape_[0]; }
+    hsize_t row_size() const; // elements in one row
+    const std::vector<hsize_t>& shape() const { return shape_; }
+    const std::string& path() const { return path_; }
+
+    template <class T>
+    void append(const T* data, hsize_t count) {
+        append_raw(data, count, native_type<T>());
+    }
+    void truncate(hsize_t rows);
+    template <class T>
+    std::vector<T> read(hsize_t first, hsize_t count) const {
+        std::vector<T> out(count * row_size());
+        read_raw(out.data(), first, count, native_type<T>());
+        return out;
+    }
+    template <class T>
+    std::vector<T> read_all() const {
+        return read<T>(0, rows());
+    }
+
+  private:
+    Dataset(Handle handle, std::string file, std::string path);
+    static void write_array_raw(const Group& parent, const std::string& name,
+                                const std::vector<hsize_t>& shape, const void* data, hid_t type);
+    void write_all_raw(const void* data, hid_t type) const;
+    void append_raw(const void* data, hsize_t count, hid_t type);
+    void read_raw(void* out, hsize_t first, hsize_t count, hid_t type) const;
+    Handle select_rows(hsize_t first, hsize_t count) const; // file space, rows selected
+    [[noreturn]] void fail(const std::string& what) const { h5::fail(file_, path_, what); }
+
+    Handle handle_;
+    std::string file_;
+    std::string path_;
+    std::vector<hsize_t> shape_;
+};
+
+} // namespace granclock::h5

@@ -1,0 +1,255 @@
+#include "run_layout.hpp"
+
+#include "granclock/errors.hpp"
+#include "granclock/scene_reader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace granclock::runfile {
+namespace {
+
+// The file's own names for the event types, in EventType order. They are part of the
+// documented format, so they stay fixed even if the engine renames its types.
+constexpr auto kEventNames = std::to_array<const char*>(
+    {"pair", "side_wall", "ceiling", "floor", "divider_face", "hole_edge", "hole_corner",
+     "cell_crossing", "rebase"});
+static_assert(kEventNames.size() == kEventTypeCount, "one file name per event type");
+
+const char* drive_kind_name(DriveKind kind) {
+    switch (kind) {
+    case DriveKind::SawTooth:
+        return "saw-tooth";
+    case DriveKind::Thermal:
+        return "thermal";
+    case DriveKind::ZeroAmplitude:
+        break;
+    }
+    return "zero-amplitude";
+}
+
+// Every resolved parameter under its scene key, so that the file alone describes the run.
+void write_parameters(const h5::Group& group, const Scene& scene) {
+    const System& system = scene.system;
+    const Container& c = system.container;
+    const std::pair<const char*, double> numbers[] = {
+        {"container.compartment_width", c.compartment_width},
+        {"container.depth", c.depth},
+        {"container.height", c.height},
+        {"container.hole_width", c.hole_width},
+        {"container.hole_height", c.hole_height},
+        {"container.hole_center_y", c.hole_center_y},
+        {"container.hole_center_z", c.hole_center_z},
+        {"small.radius", system.species[kSmall].radius},
+        {"small.mass", system.species[kSmall].mass},
+        {"large.radius", system.species[kLarge].radius},
+        {"large.mass", system.species[kLarge].mass},
+        {"collisions.particle_restitution", system.restitution.particle},
+        {"collisions.wall_restitution", system.restitution.wall},
+        {"collisions.contact_duration", system.restitution.contact_duration},
+        {"drive.vb", system.drive.vb},
+        {"drive.amplitude", system.drive.amplitude},
+        {"drive.temperature", system.drive.temperature},
+        {"drive.floor_speed", system.drive.floor_speed()},
+        {"gravity", system.gravity},
+        {"initial.small_left_fraction", scene.initial.left_fraction[kSmall]},
+        {"initial.large_left_fraction", scene.initial.left_fraction[kLarge]},
+        {"initial.temperature", scene.initial.temperature},
+        {"initial.fill_height", scene.initial.fill_height},
+        {"output.duration", scene.outputs.duration},
+        {"output.count_interval", scene.outputs.count_interval},
+        {"output.frame_interval", scene.outputs.frame_interval},
+        {"output.energy_interval", scene.outputs.energy_interval},
+        {"output.checkpoint_interval", scene.outputs.checkpoint_interval},
+        {"engine.cell_size", scene.engine.cell_size},
+        {"engine.rebase_interval", scene.engine.rebase_interval},
+    };
+    for (const auto& [key, value] : numbers) group.set_number(key, value);
+    group.set_number<std::int64_t>("small.count", system.species[kSmall].count);
+    group.set_number<std::int64_t>("large.count", system.species[kLarge].count);
+    group.set_number<std::uint64_t>("initial.seed", scene.initial.seed);
+    group.set_text("drive.kind", drive_kind_name(system.drive.kind));
+    group.set_text("output.file", scene.outputs.file);
+}
+
+void write_particles(const h5::Group& group, const RunHeader& header) {
+    const System& system = header.scene.system;
+    const hsize_t n = header.species.size();
+    std::vector<double> radius;
+    radius.reserve(n);
+    for (const std::uint8_t s : header.species) {
+        if (s != kSmall && s != kLarge) group.fail("species", "species must be 0 or 1");
+        radius.push_back(system.species[s].radius);
+    }
+    h5::Dataset::write_array(group, "species", {n}, header.species.data());
+    h5::Dataset::write_array(group, "radius", {n}, radius.data());
+}
+
+void write_event_counts(const h5::Group& group, const EventStats& stats) {
+    for (int type = 0; type < kEventTypeCount; ++type)
+        group.set_number<std::uint64_t>(kEventNames[type], stats.count[type]);
+    group.set_number<std::uint64_t>("stale", stats.stale);
+}
+
+EventStats read_event_counts(const h5::Group& group) {
+    EventStats stats;
+    for (int type = 0; type < kEventTypeCount; ++type)
+        stats.count[type] = group.number<std::uint64_t>(kEventNames[type]);
+    stats.stale = group.number<std::uint64_t>("stale");
+    return stats;
+}
+
+} // namespace
+
+h5::Group open_run_file(const std::string& path, bool writable) {
+    h5::QuietErrors quiet;
+    if (H5Fis_hdf5(path.c_str()) <= 0)
+        throw InputError(path + ": not a granclock run file (not an HDF5 file)");
+    h5::Group root = h5::Group::open_file(path, writable);
+    if (!root.has_attribute("format"))
+        throw InputError(path + ": not a granclock run file (format attribute missing)");
+    const std::string format = root.text("format");
+    if (format != kFormat)
+        throw InputError(path + ": not a granclock run file (format is \"" + format + "\")");
+    const auto version = root.number<std::int64_t>("format_version");
+    if (version > kFormatVersion)
+        throw InputError(path + ": run file format version " + std::to_string(version) +
+                         " is newer than this granclock reads (" +
+                         std::to_string(kFormatVersion) + ")");
+    return root;
+}
+
+void write_header(const h5::Group& root, const RunHeader& header) {
+    const int particles = header.scene.system.particle_count();
+    if (header.species.size() != static_cast<std::size_t>(particles))
+        root.fail("/particles", "the header lists " + std::to_string(header.species.size()) +
+                                    " species for a scene of " + std::to_string(particles) +
+                                    " spheres");
+    root.set_text("format", kFormat);
+    root.set_number("format_version", kFormatVersion);
+    root.set_text("program_version", header.program_version);
+    root.set_text("scene_source", header.scene_source);
+    root.set_text("scene_name", header.scene.name);
+    root.set_text("scene_text", header.scene_text);
+    write_parameters(root.create_group("parameters"), header.scene);
+    write_particles(root.create_group("particles"), header);
+}
+
+RunHeader read_header(const h5::Group& root) {
+    RunHeader header;
+    header.program_version = root.text("program_version");
+    header.scene_source = root.text("scene_source");
+    header.scene_text = root.text("scene_text");
+    // No finish(): the scene may also hold keys that only the renderer reads.
+    SceneReader reader(header.scene_text, root.file());
+    header.scene = read_scene(reader);
+    header.species = h5::Dataset::open(root.open_group("particles"), "species")
+                         .read_all<std::uint8_t>();
+    return header;
+}
+
+// ---- Series --------------------------------------------------------------------------
+
+Series::Spec Series::counts_spec() {
+    const h5::RowStorage storage{4096, 0};
+    return {"counts",
+            {{"time", H5T_NATIVE_DOUBLE, {}, storage},
+             {"left", H5T_NATIVE_INT32, {2}, storage},
+             {"right", H5T_NATIVE_INT32, {2}, storage}}};
+}
+
+Series::Spec Series::energy_spec() {
+    const h5::RowStorage storage{4096, 0};
+    return {"energy",
+            {{"time", H5T_NATIVE_DOUBLE, {}, storage},
+             {"kinetic", H5T_NATIVE_DOUBLE, {}, storage},
+             {"potential", H5T_NATIVE_DOUBLE, {}, storage}}};
+}
+
+Series::Spec Series::frames_spec(hsize_t particles) {
+    const h5::RowStorage scalars{1024, 0};
+    const h5::RowStorage one_frame_per_chunk{1, 4};
+    return {"frames",
+            {{"time", H5T_NATIVE_DOUBLE, {}, scalars},
+             {"floor_height", H5T_NATIVE_DOUBLE, {}, scalars},
+             {"positions", H5T_NATIVE_FLOAT, {particles, 3}, one_frame_per_chunk}}};
+}
+
+Series Series::create(const h5::Group& root, const Spec& spec) {
+    const h5::Group group = root.create_group(spec.group);
+    std::vector<h5::Dataset> columns;
+    for (const Column& c : spec.columns)
+        columns.push_back(h5::Dataset::create_rows(group, c.name, c.type, c.row_shape, c.storage));
+    return Series(std::move(columns));
+}
+
+Series Series::open(const h5::Group& root, const Spec& spec) {
+    const h5::Group group = root.open_group(spec.group);
+    std::vector<h5::Dataset> columns;
+    for (const Column& c : spec.columns) columns.push_back(h5::Dataset::open(group, c.name));
+    return Series(std::move(columns));
+}
+
+hsize_t Series::samples() const {
+    hsize_t least = columns_.front().rows();
+    for (const h5::Dataset& c : columns_) least = std::min(least, c.rows());
+    return least;
+}
+
+void Series::truncate_after(double time) {
+    const std::vector<double> times = columns_.front().read<double>(0, samples());
+    const auto kept = std::upper_bound(times.begin(), times.end(), time) - times.begin();
+    for (h5::Dataset& c : columns_) c.truncate(static_cast<hsize_t>(kept));
+}
+
+// ---- Checkpoint and statistics -------------------------------------------------------
+
+bool has_checkpoint(const h5::Group& root) {
+    return root.contains("checkpoint") && root.open_group("checkpoint").has_attribute("time");
+}
+
+double checkpoint_time(const h5::Group& root) {
+    return root.open_group("checkpoint").number<double>("time");
+}
+
+void write_checkpoint(const h5::Group& root, const EngineState& state) {
+    const hsize_t n = state.species.size();
+    if (state.position.size() != 3 * n || state.velocity.size() != 3 * n ||
+        state.since_last_collision.size() != n)
+        root.fail("/checkpoint", "the state's arrays do not match its " + std::to_string(n) +
+                                     " spheres");
+    const h5::Group group = root.open_or_create_group("checkpoint");
+    // Same shapes every time: the datasets are rewritten in place and the file keeps its size.
+    h5::Dataset::write_array(group, "species", {n}, state.species.data());
+    h5::Dataset::write_array(group, "position", {n, 3}, state.position.data());
+    h5::Dataset::write_array(group, "velocity", {n, 3}, state.velocity.data());
+    h5::Dataset::write_array(group, "since_last_collision", {n},
+                             state.since_last_collision.data());
+    write_event_counts(group.open_or_create_group("events"), state.stats);
+    group.set_text("rng_state", state.rng_state);
+    // Written last: a first checkpoint killed half way is not taken for one.
+    group.set_number("time", state.time);
+}
+
+EngineState read_checkpoint(const h5::Group& root) {
+    const h5::Group group = root.open_group("checkpoint");
+    EngineState state;
+    state.time = group.number<double>("time");
+    state.rng_state = group.text("rng_state");
+    state.species = h5::Dataset::open(group, "species").read_all<std::uint8_t>();
+    state.position = h5::Dataset::open(group, "position").read_all<double>();
+    state.velocity = h5::Dataset::open(group, "velocity").read_all<double>();
+    state.since_last_collision =
+        h5::Dataset::open(group, "since_last_collision").read_all<double>();
+    state.stats = read_event_counts(group.open_group("events"));
+    return state;
+}
+
+void write_statistics(const h5::Group& root, const EventStats& stats, double wall_seconds) {
+    const h5::Group group = root.open_or_create_group("statistics");
+    write_event_counts(group, stats);
+    group.set_number("wall_seconds", wall_seconds);
+}
+
+} // namespace granclock::runfile

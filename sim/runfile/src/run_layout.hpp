@@ -1,0 +1,68 @@
+// The run file's layout (docs/runfile.md), shared by the writer and the reader.
+#pragma once
+
+#include "granclock/runfile.hpp"
+#include "hdf5_wrap.hpp"
+
+#include <vector>
+
+namespace granclock::runfile {
+
+inline constexpr const char* kFormat = "granclock-run";
+inline constexpr std::int64_t kFormatVersion = 1;
+
+// Opens a file and checks that it is a granclock run file this version reads; throws
+// InputError naming the file otherwise.
+h5::Group open_run_file(const std::string& path, bool writable);
+
+// Root attributes, /parameters and /particles.
+void write_header(const h5::Group& root, const RunHeader& header);
+// Scene parsed again from the stored text, so that it holds exactly what the run used.
+RunHeader read_header(const h5::Group& root);
+
+// One time series: datasets in one group that share their first dimension, the sample
+// index; "time" comes first.
+class Series {
+  public:
+    struct Column {
+        const char* name;
+        hid_t type;
+        std::vector<hsize_t> row_shape;
+        h5::RowStorage storage;
+    };
+    struct Spec {
+        const char* group;
+        std::vector<Column> columns;
+    };
+    static Spec counts_spec();
+    static Spec energy_spec();
+    static Spec frames_spec(hsize_t particles);
+
+    static Series create(const h5::Group& root, const Spec& spec);
+    static Series open(const h5::Group& root, const Spec& spec);
+
+    h5::Dataset& column(std::size_t index) { return columns_[index]; }
+    const h5::Dataset& column(std::size_t index) const { return columns_[index]; }
+    // Samples every column holds (they differ only in a file killed between two writes).
+    hsize_t samples() const;
+    // Drops the samples later than `time`.
+    void truncate_after(double time);
+
+  private:
+    explicit Series(std::vector<h5::Dataset> columns) : columns_(std::move(columns)) {}
+    std::vector<h5::Dataset> columns_;
+};
+
+// Column indices within the specs above.
+enum CountColumn : std::size_t { kCountTime, kCountLeft, kCountRight };
+enum EnergyColumn : std::size_t { kEnergyTime, kEnergyKinetic, kEnergyPotential };
+enum FrameColumn : std::size_t { kFrameTime, kFrameFloor, kFramePositions };
+
+bool has_checkpoint(const h5::Group& root);
+double checkpoint_time(const h5::Group& root);
+void write_checkpoint(const h5::Group& root, const EngineState& state);
+EngineState read_checkpoint(const h5::Group& root);
+
+void write_statistics(const h5::Group& root, const EventStats& stats, double wall_seconds);
+
+} // namespace granclock::runfile

@@ -1,0 +1,109 @@
+#include "granclock/errors.hpp"
+#include "granclock/runfile.hpp"
+#include "run_layout.hpp"
+
+#include <filesystem>
+
+namespace granclock {
+using runfile::Series;
+
+struct RunReader::Impl {
+    h5::Group root;
+    RunHeader header;
+    Series counts;
+    Series energy;
+    Series frames;
+
+    const std::string& file() const { return root.file(); }
+};
+
+namespace {
+
+std::string existing_run_file(const std::string& path) {
+    if (std::filesystem::exists(path)) return path;
+    const std::string partial = path + ".partial";
+    if (std::filesystem::exists(partial)) return partial;
+    throw InputError(path + ": no such run file");
+}
+
+} // namespace
+
+RunReader::RunReader(const std::string& path) {
+    h5::QuietErrors quiet;
+    h5::Group root = runfile::open_run_file(existing_run_file(path), false);
+    RunHeader header = runfile::read_header(root);
+    Series counts = Series::open(root, Series::counts_spec());
+    Series energy = Series::open(root, Series::energy_spec());
+    Series frames = Series::open(root, Series::frames_spec(header.species.size()));
+    impl_ = std::make_unique<Impl>(Impl{std::move(root), std::move(header), std::move(counts),
+                                        std::move(energy), std::move(frames)});
+}
+
+RunReader::RunReader(RunReader&&) noexcept = default;
+RunReader& RunReader::operator=(RunReader&&) noexcept = default;
+RunReader::~RunReader() = default;
+
+const RunHeader& RunReader::header() const { return impl_->header; }
+
+std::vector<Counts> RunReader::counts() const {
+    h5::QuietErrors quiet;
+    const Series& series = impl_->counts;
+    const hsize_t n = series.samples();
+    const auto time = series.column(runfile::kCountTime).read<double>(0, n);
+    const auto left = series.column(runfile::kCountLeft).read<std::int32_t>(0, n);
+    const auto right = series.column(runfile::kCountRight).read<std::int32_t>(0, n);
+    std::vector<Counts> counts(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        counts[i].time = time[i];
+        counts[i].left = {left[2 * i], left[2 * i + 1]};
+        counts[i].right = {right[2 * i], right[2 * i + 1]};
+    }
+    return counts;
+}
+
+std::vector<Energy> RunReader::energies() const {
+    h5::QuietErrors quiet;
+    const Series& series = impl_->energy;
+    const hsize_t n = series.samples();
+    const auto time = series.column(runfile::kEnergyTime).read<double>(0, n);
+    const auto kinetic = series.column(runfile::kEnergyKinetic).read<double>(0, n);
+    const auto potential = series.column(runfile::kEnergyPotential).read<double>(0, n);
+    std::vector<Energy> energies(n);
+    for (std::size_t i = 0; i < n; ++i) energies[i] = {time[i], kinetic[i], potential[i]};
+    return energies;
+}
+
+std::size_t RunReader::frame_count() const { return impl_->frames.samples(); }
+
+std::vector<double> RunReader::frame_times() const {
+    h5::QuietErrors quiet;
+    return impl_->frames.column(runfile::kFrameTime).read<double>(0, frame_count());
+}
+
+FrameData RunReader::frame(std::size_t index) const {
+    h5::QuietErrors quiet;
+    const std::size_t n = frame_count();
+    if (index >= n)
+        throw InputError(impl_->file() + ": frame " + std::to_string(index) +
+                         " asked, the file holds " + std::to_string(n) + " frames");
+    const Series& frames = impl_->frames;
+    FrameData frame;
+    frame.time = frames.column(runfile::kFrameTime).read<double>(index, 1).front();
+    frame.floor_height = frames.column(runfile::kFrameFloor).read<double>(index, 1).front();
+    frame.positions = frames.column(runfile::kFramePositions).read<float>(index, 1);
+    return frame;
+}
+
+bool RunReader::has_checkpoint() const {
+    h5::QuietErrors quiet;
+    return runfile::has_checkpoint(impl_->root);
+}
+
+EngineState RunReader::checkpoint() const {
+    h5::QuietErrors quiet;
+    if (!runfile::has_checkpoint(impl_->root))
+        throw InputError(impl_->file() + ": the run file holds no checkpoint");
+    return runfile::read_checkpoint(impl_->root);
+}
+
+} // namespace granclock

@@ -1,0 +1,244 @@
+#include "granclock/errors.hpp"
+#include "granclock/runfile.hpp"
+#include "run_layout.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+namespace granclock {
+namespace fs = std::filesystem;
+using runfile::Series;
+
+namespace {
+
+// Samples kept in memory before they go to the file: one HDF5 write per block keeps an
+// append far below a microsecond.
+constexpr std::size_t kBufferedSamples = 8192;
+
+static_assert(sizeof(int) == sizeof(std::int32_t), "counts are stored as int32");
+
+void make_parent_folders(const std::string& path) {
+    const fs::path parent = fs::path(path).parent_path();
+    if (parent.empty()) return;
+    std::error_code error;
+    fs::create_directories(parent, error);
+    if (error)
+        throw RunError(path + ": cannot make the folder " + parent.string() + " (" +
+                       error.message() + ")");
+}
+
+} // namespace
+
+struct RunWriter::Impl {
+    // What is open while the run goes on; finish() closes it.
+    struct OpenFile {
+        h5::Group root;
+        Series counts;
+        Series energy;
+        Series frames;
+    };
+
+    Impl(RunHeader run_header, const std::string& path)
+        : header(std::move(run_header)), final_path(path), partial_path(path + ".partial") {}
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
+    ~Impl();
+
+    OpenFile& open_file();
+    void flush_counts();
+    void flush_energy();
+    void flush_pending() {
+        flush_counts();
+        flush_energy();
+    }
+    std::size_t particles() const { return header.species.size(); }
+
+    RunHeader header;
+    std::string final_path;
+    std::string partial_path;
+    std::optional<OpenFile> file;
+    std::vector<Counts> pending_counts;
+    std::vector<Energy> pending_energy;
+};
+
+RunWriter::Impl::~Impl() {
+    if (!file) return;
+    // Not finished: keep what was recorded in the .partial file for resume or inspection.
+    try {
+        h5::QuietErrors quiet;
+        flush_pending();
+        file->root.flush_file();
+    } catch (const std::exception& error) {
+        std::cerr << "granclock: " << error.what() << '\n';
+    }
+}
+
+RunWriter::Impl::OpenFile& RunWriter::Impl::open_file() {
+    if (!file) throw RunError(final_path + ": the run file is finished already");
+    return *file;
+}
+
+void RunWriter::Impl::flush_counts() {
+    if (pending_counts.empty()) return;
+    const std::size_t n = pending_counts.size();
+    std::vector<double> time;
+    std::vector<std::int32_t> left, right;
+    time.reserve(n);
+    left.reserve(2 * n);
+    right.reserve(2 * n);
+    for (const Counts& c : pending_counts) {
+        time.push_back(c.time);
+        left.insert(left.end(), c.left.begin(), c.left.end());
+        right.insert(right.end(), c.right.begin(), c.right.end());
+    }
+    Series& counts = open_file().counts;
+    counts.column(runfile::kCountTime).append(time.data(), n);
+    counts.column(runfile::kCountLeft).append(left.data(), n);
+    counts.column(runfile::kCountRight).append(right.data(), n);
+    pending_counts.clear();
+}
+
+void RunWriter::Impl::flush_energy() {
+    if (pending_energy.empty()) return;
+    const std::size_t n = pending_energy.size();
+    std::vector<double> time, kinetic, potential;
+    time.reserve(n);
+    kinetic.reserve(n);
+    potential.reserve(n);
+    for (const Energy& e : pending_energy) {
+        time.push_back(e.time);
+        kinetic.push_back(e.kinetic);
+        potential.push_back(e.potential);
+    }
+    Series& energy = open_file().energy;
+    energy.column(runfile::kEnergyTime).append(time.data(), n);
+    energy.column(runfile::kEnergyKinetic).append(kinetic.data(), n);
+    energy.column(runfile::kEnergyPotential).append(potential.data(), n);
+    pending_energy.clear();
+}
+
+RunWriter::RunWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+RunWriter::RunWriter(RunWriter&&) noexcept = default;
+RunWriter& RunWriter::operator=(RunWriter&&) noexcept = default;
+RunWriter::~RunWriter() = default;
+
+RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
+    h5::QuietErrors quiet;
+    auto impl = std::make_unique<Impl>(header, path);
+    make_parent_folders(path);
+    try {
+        h5::Group root = h5::Group::create_file(impl->partial_path);
+        runfile::write_header(root, header);
+        Series counts = Series::create(root, Series::counts_spec());
+        Series energy = Series::create(root, Series::energy_spec());
+        Series frames = Series::create(root, Series::frames_spec(impl->particles()));
+        root.flush_file();
+        impl->file.emplace(
+            Impl::OpenFile{std::move(root), std::move(counts), std::move(energy), std::move(frames)});
+    } catch (...) {
+        // Nothing worth keeping was written yet.
+        std::error_code ignored;
+        fs::remove(impl->partial_path, ignored);
+        throw;
+    }
+    return RunWriter(std::move(impl));
+}
+
+RunWriter RunWriter::resume(const std::string& path) {
+    h5::QuietErrors quiet;
+    const std::string partial = path + ".partial";
+    const bool finished = fs::exists(path);
+    if (!finished && !fs::exists(partial)) throw InputError(path + ": no such run file");
+    const std::string source = finished ? path : partial;
+    RunHeader header;
+    {
+        const h5::Group root = runfile::open_run_file(source, false);
+        if (!runfile::has_checkpoint(root))
+            throw InputError(source + ": no checkpoint to resume from");
+        header = runfile::read_header(root);
+    }
+    // A finished file stays untouched until the resumed run finishes in its turn.
+    if (finished) {
+        std::error_code error;
+        fs::copy_file(path, partial, fs::copy_options::overwrite_existing, error);
+        if (error)
+            throw RunError(path + ": cannot copy it to " + partial + " (" + error.message() + ")");
+    }
+    auto impl = std::make_unique<Impl>(std::move(header), path);
+    h5::Group root = runfile::open_run_file(partial, true);
+    const double resumed_at = runfile::checkpoint_time(root);
+    Series counts = Series::open(root, Series::counts_spec());
+    Series energy = Series::open(root, Series::energy_spec());
+    Series frames = Series::open(root, Series::frames_spec(impl->particles()));
+    for (Series* series : {&counts, &energy, &frames}) series->truncate_after(resumed_at);
+    root.flush_file();
+    impl->file.emplace(
+        Impl::OpenFile{std::move(root), std::move(counts), std::move(energy), std::move(frames)});
+    return RunWriter(std::move(impl));
+}
+
+void RunWriter::append_counts(const Counts& counts) {
+    impl_->open_file();
+    impl_->pending_counts.push_back(counts);
+    if (impl_->pending_counts.size() < kBufferedSamples) return;
+    h5::QuietErrors quiet;
+    impl_->flush_counts();
+}
+
+void RunWriter::append_energy(const Energy& energy) {
+    impl_->open_file();
+    impl_->pending_energy.push_back(energy);
+    if (impl_->pending_energy.size() < kBufferedSamples) return;
+    h5::QuietErrors quiet;
+    impl_->flush_energy();
+}
+
+void RunWriter::append_frame(const FrameData& frame) {
+    h5::QuietErrors quiet;
+    Series& frames = impl_->open_file().frames;
+    const std::size_t n = impl_->particles();
+    if (frame.positions.size() != 3 * n)
+        throw RunError(impl_->partial_path + ": /frames/positions: a frame of " +
+                       std::to_string(frame.positions.size()) + " coordinates for " +
+                       std::to_string(n) + " spheres (3 each)");
+    frames.column(runfile::kFrameTime).append(&frame.time, 1);
+    frames.column(runfile::kFrameFloor).append(&frame.floor_height, 1);
+    frames.column(runfile::kFramePositions).append(frame.positions.data(), 1);
+}
+
+void RunWriter::write_checkpoint(const EngineState& state) {
+    h5::QuietErrors quiet;
+    Impl::OpenFile& file = impl_->open_file();
+    if (state.species.size() != impl_->particles())
+        throw RunError(impl_->partial_path + ": /checkpoint: a state of " +
+                       std::to_string(state.species.size()) + " spheres for a run of " +
+                       std::to_string(impl_->particles()));
+    // Series first, so that the file is consistent up to the checkpoint's time.
+    impl_->flush_pending();
+    runfile::write_checkpoint(file.root, state);
+    file.root.flush_file();
+}
+
+void RunWriter::write_event_stats(const EventStats& stats, double wall_seconds) {
+    h5::QuietErrors quiet;
+    runfile::write_statistics(impl_->open_file().root, stats, wall_seconds);
+}
+
+void RunWriter::finish() {
+    h5::QuietErrors quiet;
+    Impl::OpenFile& file = impl_->open_file();
+    impl_->flush_pending();
+    file.root.flush_file();
+    impl_->file.reset(); // closes every handle, so the file on disk is complete
+    std::error_code error;
+    fs::rename(impl_->partial_path, impl_->final_path, error);
+    if (error)
+        throw RunError(impl_->partial_path + ": cannot rename it to " + impl_->final_path + " (" +
+                       error.message() + ")");
+}
+
+const RunHeader& RunWriter::header() const { return impl_->header; }
+const std::string& RunWriter::final_path() const { return impl_->final_path; }
+
+} // namespace granclock
