@@ -1,0 +1,195 @@
+#include "drawing.hpp"
+
+#include "granclock/errors.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+
+namespace granclock {
+
+void CountSeries::append_fractions(double t, std::array<double, kPopulationCount> fractions) {
+    time.push_back(t);
+    for (int k = 0; k < kPopulationCount; ++k) n[k].push_back(fractions[k]);
+}
+
+void CountSeries::append_counts(double t, std::array<int, 2> left, std::array<int, 2> right) {
+    auto share = [](int part, int total) { return total > 0 ? double(part) / total : 0.0; };
+    const int n1 = left[0] + right[0], n2 = left[1] + right[1];
+    append_fractions(t, {share(left[0], n1), share(right[0], n1), share(left[1], n2),
+                         share(right[1], n2)});
+}
+
+struct PlotCanvas::Impl {
+    cairo_surface_t* surface;
+    cairo_t* cr;
+    plot::Style style;
+    plot::TextPainter text;
+
+    Impl(int width, int height, double font_size)
+        : surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)),
+          cr(cairo_create(surface)), style(plot::Style::for_pixels(width, height, font_size)),
+          text(cr, style.font_size) {
+        if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
+            throw RunError("plot canvas " + std::to_string(width) + "x" + std::to_string(height) +
+                           ": " + cairo_status_to_string(cairo_surface_status(surface)));
+    }
+    ~Impl() {
+        cairo_destroy(cr);
+        cairo_surface_destroy(surface);
+    }
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
+
+    Rect whole() const {
+        return {0, 0, double(cairo_image_surface_get_width(surface)),
+                double(cairo_image_surface_get_height(surface))};
+    }
+    // Clears to white and hands the drawing the whole canvas.
+    template <class Draw> DataToDevice draw(Draw&& drawing) {
+        plot::fill_white(cr, whole());
+        const DataToDevice map = drawing(cr, text, style, whole());
+        cairo_surface_flush(surface);
+        return map;
+    }
+};
+
+PlotCanvas::PlotCanvas(int width, int height, double font_size) {
+    if (width <= 0 || height <= 0)
+        throw InputError("plot canvas: size " + std::to_string(width) + "x" +
+                         std::to_string(height) + " must be positive");
+    impl_ = std::make_unique<Impl>(width, height, font_size);
+}
+PlotCanvas::PlotCanvas(PlotCanvas&&) noexcept = default;
+PlotCanvas& PlotCanvas::operator=(PlotCanvas&&) noexcept = default;
+PlotCanvas::~PlotCanvas() = default;
+
+int PlotCanvas::width() const { return cairo_image_surface_get_width(impl_->surface); }
+int PlotCanvas::height() const { return cairo_image_surface_get_height(impl_->surface); }
+
+DataToDevice PlotCanvas::draw_count_plot(const CountSeries& series,
+                                         const CountPlotOptions& options) {
+    return impl_->draw([&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+        return plot::draw_count_plot(cr, text, style, area, series, options);
+    });
+}
+DataToDevice PlotCanvas::draw_orbit(const CountSeries& series, const OrbitPlotOptions& options) {
+    return impl_->draw([&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+        return plot::draw_orbit(cr, text, style, area, series, options);
+    });
+}
+DataToDevice PlotCanvas::draw_flow_diagram(const FlowDiagram& diagram) {
+    return impl_->draw([&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+        return plot::draw_flow_diagram(cr, text, style, area, diagram);
+    });
+}
+
+void PlotCanvas::draw_text_line(const std::string& markup) {
+    impl_->draw([&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+        plot::set_gray(cr, 0.1);
+        text.draw(markup, area.x + style.font_size, area.y + area.height / 2,
+                  plot::Anchor::MiddleLeft);
+        return DataToDevice{area};
+    });
+}
+
+void PlotCanvas::copy_to(Image& target, int x0, int y0) const {
+    const int w = width(), h = height();
+    if (x0 < 0 || y0 < 0 || x0 + w > target.width || y0 + h > target.height)
+        throw std::invalid_argument("PlotCanvas::copy_to: canvas does not fit the image");
+    const unsigned char* data = cairo_image_surface_get_data(impl_->surface);
+    const int stride = cairo_image_surface_get_stride(impl_->surface);
+    for (int y = 0; y < h; ++y) {
+        const auto* row = data + static_cast<std::ptrdiff_t>(y) * stride;
+        std::uint8_t* out = target.pixel(x0, y0 + y);
+        for (int x = 0; x < w; ++x, out += 4) {
+            std::uint32_t argb; // native-endian word: a << 24 | r << 16 | g << 8 | b
+            std::memcpy(&argb, row + 4 * x, 4);
+            const unsigned a = argb >> 24;
+            const unsigned rgb[3] = {(argb >> 16) & 0xff, (argb >> 8) & 0xff, argb & 0xff};
+            for (int c = 0; c < 3; ++c)
+                out[c] = a == 255 ? rgb[c] : a == 0 ? 0 : (rgb[c] * 255 + a / 2) / a;
+            out[3] = static_cast<std::uint8_t>(a);
+        }
+    }
+}
+
+Image PlotCanvas::to_image() const {
+    Image image(width(), height());
+    copy_to(image, 0, 0);
+    return image;
+}
+
+namespace {
+
+using Drawing = std::function<void(cairo_t*, plot::TextPainter&, const plot::Style&, Rect)>;
+
+constexpr double kPngDpi = 300;
+
+cairo_surface_t* create_file_surface(const std::string& kind, const std::string& temp,
+                                     FigureSize size) {
+    if (kind == ".pdf") return cairo_pdf_surface_create(temp.c_str(), size.width_pt, size.height_pt);
+    if (kind == ".svg") return cairo_svg_surface_create(temp.c_str(), size.width_pt, size.height_pt);
+    const double scale = kPngDpi / 72;
+    return cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(size.width_pt * scale + 0.5),
+                                      int(size.height_pt * scale + 0.5));
+}
+
+// Draws at print size into the file the extension names, then renames it into place.
+void save_figure(const std::string& path, FigureSize size, const Drawing& drawing) {
+    const std::string kind = std::filesystem::path(path).extension().string();
+    if (kind != ".pdf" && kind != ".svg" && kind != ".png")
+        throw InputError(path + ": plot files are .pdf, .svg or .png, not '" + kind + "'");
+    if (!(size.width_pt > 0 && size.height_pt > 0))
+        throw InputError(path + ": figure size must be positive");
+    const std::string temp = path + ".part";
+    cairo_surface_t* surface = create_file_surface(kind, temp, size);
+    cairo_t* cr = cairo_create(surface);
+    if (kind == ".png") cairo_scale(cr, kPngDpi / 72, kPngDpi / 72);
+    const Rect page{0, 0, size.width_pt, size.height_pt};
+    plot::fill_white(cr, page);
+    {
+        const plot::Style style = plot::Style::for_print();
+        plot::TextPainter text(cr, style.font_size);
+        drawing(cr, text, style, page);
+    }
+    cairo_destroy(cr);
+    cairo_status_t status = kind == ".png" ? cairo_surface_write_to_png(surface, temp.c_str())
+                                           : CAIRO_STATUS_SUCCESS;
+    cairo_surface_finish(surface);
+    if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
+    cairo_surface_destroy(surface);
+    if (status != CAIRO_STATUS_SUCCESS) {
+        std::remove(temp.c_str());
+        throw RunError(path + ": cannot write the plot: " + cairo_status_to_string(status));
+    }
+    std::filesystem::rename(temp, path);
+}
+
+} // namespace
+
+void save_count_plot(const std::string& path, const CountSeries& series,
+                     const CountPlotOptions& options, FigureSize size) {
+    save_figure(path, size, [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+        plot::draw_count_plot(cr, text, style, area, series, options);
+    });
+}
+void save_orbit(const std::string& path, const CountSeries& series,
+                const OrbitPlotOptions& options, FigureSize size) {
+    save_figure(path, size, [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+        plot::draw_orbit(cr, text, style, area, series, options);
+    });
+}
+void save_flow_diagram(const std::string& path, const FlowDiagram& diagram, FigureSize size) {
+    save_figure(path, size, [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+        plot::draw_flow_diagram(cr, text, style, area, diagram);
+    });
+}
+
+} // namespace granclock

@@ -1,0 +1,242 @@
+#include "drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace granclock::plot {
+namespace {
+
+struct LineStyle {
+    double gray;
+    bool dashed;
+};
+// Fig. 2: dark solid n_{1l}, gray solid n_{1r}, dark dashed n_{2l}, gray dashed n_{2r}.
+constexpr std::array<LineStyle, kPopulationCount> kPopulationStyle{
+    {{0.1, false}, {0.6, false}, {0.1, true}, {0.6, true}}};
+const std::array<std::string, kPopulationCount> kPopulationLabel{
+    "<i>n</i><sub>1l</sub>", "<i>n</i><sub>1r</sub>", "<i>n</i><sub>2l</sub>",
+    "<i>n</i><sub>2r</sub>"};
+
+void apply_line_style(cairo_t* cr, const Style& style, const LineStyle& line) {
+    set_gray(cr, line.gray);
+    cairo_set_line_width(cr, style.line_width * 1.5);
+    const double dashes[] = {style.line_width * 6, style.line_width * 3.5};
+    cairo_set_dash(cr, dashes, line.dashed ? 2 : 0, 0);
+}
+
+// Adds one population's curve over [first, last) to the path. Where several samples
+// share a device column only their first, lowest, highest and last values are kept:
+// the same picture for a fraction of the path.
+void add_curve(cairo_t* cr, const DataToDevice& map, const std::vector<double>& t,
+               const std::vector<double>& n, std::size_t first, std::size_t last) {
+    bool started = false;
+    auto line_to = [&](double time, double value) {
+        const Point p = map(time, value);
+        if (started) {
+            cairo_line_to(cr, p.x, p.y);
+        } else {
+            cairo_move_to(cr, p.x, p.y);
+            started = true;
+        }
+    };
+    std::size_t i = first;
+    while (i < last) {
+        const double column = std::floor(map(t[i], 0).x);
+        std::size_t j = i, low = i, high = i;
+        while (j + 1 < last && std::floor(map(t[j + 1], 0).x) == column) {
+            ++j;
+            if (n[j] < n[low]) low = j;
+            if (n[j] > n[high]) high = j;
+        }
+        line_to(t[i], n[i]);
+        if (j > i) {
+            const auto [a, b] = std::minmax(low, high);
+            line_to(t[a], n[a]);
+            line_to(t[b], n[b]);
+            line_to(t[j], n[j]);
+        }
+        i = j + 1;
+    }
+}
+
+void draw_legend_row(cairo_t* cr, TextPainter& text, const Style& style, const Rect& area) {
+    const double sample = style.font_size * 2.2;
+    const double gap = style.font_size * 0.5;
+    const double spacing = style.font_size * 1.4;
+    double total = 0;
+    for (const auto& label : kPopulationLabel) total += sample + gap + text.size(label).x;
+    total += spacing * (kPopulationCount - 1);
+    double x = area.x + area.width - total;
+    const double y = area.y - text.size("0").y * 0.75;
+    for (int k = 0; k < kPopulationCount; ++k) {
+        cairo_save(cr);
+        apply_line_style(cr, style, kPopulationStyle[k]);
+        cairo_move_to(cr, x, y);
+        cairo_line_to(cr, x + sample, y);
+        cairo_stroke(cr);
+        cairo_restore(cr);
+        set_gray(cr, 0);
+        text.draw(kPopulationLabel[k], x + sample + gap, y, Anchor::MiddleLeft);
+        x += sample + gap + text.size(kPopulationLabel[k]).x + spacing;
+    }
+}
+
+std::pair<double, double> time_range(const CountSeries& series, const CountPlotOptions& options) {
+    if (options.t_max > options.t_min) return {options.t_min, options.t_max};
+    if (series.size() < 2 || series.time.back() <= series.time.front()) {
+        const double t0 = series.empty() ? 0 : series.time.front();
+        return {t0, t0 + 1};
+    }
+    return {series.time.front(), series.time.back()};
+}
+
+void draw_arrow(cairo_t* cr, Point from, Point to, double head) {
+    const double angle = std::atan2(to.y - from.y, to.x - from.x);
+    cairo_move_to(cr, from.x, from.y);
+    cairo_line_to(cr, to.x, to.y);
+    cairo_stroke(cr);
+    cairo_move_to(cr, to.x, to.y);
+    cairo_line_to(cr, to.x - head * std::cos(angle - 0.45), to.y - head * std::sin(angle - 0.45));
+    cairo_line_to(cr, to.x - head * std::cos(angle + 0.45), to.y - head * std::sin(angle + 0.45));
+    cairo_close_path(cr);
+    cairo_fill(cr);
+}
+
+void stroke_polyline(cairo_t* cr, const DataToDevice& map, const Polyline& line) {
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const Point p = map(line[i].x, line[i].y);
+        if (i == 0)
+            cairo_move_to(cr, p.x, p.y);
+        else
+            cairo_line_to(cr, p.x, p.y);
+    }
+    cairo_stroke(cr);
+}
+
+AxesSpec fraction_plane(const std::string& title) {
+    AxesSpec spec;
+    spec.x_label = "<i>n</i><sub>1r</sub>";
+    spec.y_label = "<i>n</i><sub>2r</sub>";
+    spec.title = title;
+    spec.square = true;
+    return spec;
+}
+
+} // namespace
+
+DataToDevice draw_count_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                             const CountSeries& series, const CountPlotOptions& options) {
+    AxesSpec spec;
+    std::tie(spec.x_min, spec.x_max) = time_range(series, options);
+    spec.y_min = 0;
+    spec.y_max = 1;
+    spec.x_label = "<i>t</i> / (<i>r</i><sub>1</sub>/<i>g</i>)<sup>1/2</sup>";
+    spec.y_label = "<i>n</i><sub><i>i</i>σ</sub>";
+    spec.title = options.title;
+    spec.top_reserve = options.show_legend ? text.size("0").y * 1.2 : 0;
+    const DataToDevice map = draw_axes(cr, text, style, outer, spec);
+
+    // Samples inside the window, plus one on each side so curves reach the frame.
+    const auto& t = series.time;
+    std::size_t first = std::lower_bound(t.begin(), t.end(), spec.x_min) - t.begin();
+    std::size_t last = std::upper_bound(t.begin(), t.end(), spec.x_max) - t.begin();
+    first = first > 0 ? first - 1 : 0;
+    last = std::min(t.size(), last + 1);
+
+    cairo_save(cr);
+    clip_to(cr, map.area);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (int k = 0; k < kPopulationCount; ++k) {
+        apply_line_style(cr, style, kPopulationStyle[k]);
+        add_curve(cr, map, t, series.n[k], first, last);
+        cairo_stroke(cr);
+    }
+    if (options.show_cursor) {
+        const double x = map(options.cursor_time, 0).x;
+        cairo_set_dash(cr, nullptr, 0, 0);
+        cairo_set_source_rgb(cr, 0.8, 0.15, 0.1);
+        cairo_set_line_width(cr, style.line_width);
+        cairo_move_to(cr, x, map.area.y);
+        cairo_line_to(cr, x, map.area.y + map.area.height);
+        cairo_stroke(cr);
+    }
+    cairo_restore(cr);
+    if (options.show_legend) draw_legend_row(cr, text, style, map.area);
+    return map;
+}
+
+DataToDevice draw_orbit(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                        const CountSeries& series, const OrbitPlotOptions& options) {
+    const DataToDevice map = draw_axes(cr, text, style, outer, fraction_plane(options.title));
+    cairo_save(cr);
+    clip_to(cr, map.area);
+    set_gray(cr, 0.1);
+    cairo_set_line_width(cr, style.line_width);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    Polyline orbit(series.size());
+    for (std::size_t i = 0; i < series.size(); ++i)
+        orbit[i] = {series.n[kN1Right][i], series.n[kN2Right][i]};
+    stroke_polyline(cr, map, orbit);
+    if (options.mark_last_point && !orbit.empty()) {
+        const Point p = map(orbit.back().x, orbit.back().y);
+        cairo_set_source_rgb(cr, 0.8, 0.15, 0.1);
+        cairo_arc(cr, p.x, p.y, style.font_size * 0.35, 0, 2 * M_PI);
+        cairo_fill(cr);
+    }
+    cairo_restore(cr);
+    return map;
+}
+
+DataToDevice draw_flow_diagram(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                               const FlowDiagram& diagram) {
+    const DataToDevice map = draw_axes(cr, text, style, outer, fraction_plane(diagram.title));
+    cairo_save(cr);
+    clip_to(cr, map.area);
+    cairo_set_line_width(cr, style.line_width * 0.8);
+    set_gray(cr, 0.15);
+    // Arrows of one length, a little shorter than the spacing of a square grid.
+    const double spacing =
+        map.area.width / std::max(1.0, std::sqrt(static_cast<double>(diagram.field.size())));
+    const double length = 0.7 * spacing;
+    for (const auto& arrow : diagram.field) {
+        const Point from = map(arrow.at.x, arrow.at.y);
+        // Device y points down: flip the y component of the direction.
+        const double dx = arrow.towards.x, dy = -arrow.towards.y;
+        const double norm = std::hypot(dx, dy);
+        if (norm == 0 || !std::isfinite(norm)) continue;
+        draw_arrow(cr, {from.x - 0.5 * length * dx / norm, from.y - 0.5 * length * dy / norm},
+                   {from.x + 0.5 * length * dx / norm, from.y + 0.5 * length * dy / norm},
+                   length * 0.3);
+    }
+    cairo_set_line_width(cr, style.line_width * 1.2);
+    set_gray(cr, 0.55);
+    for (const auto& track : diagram.trajectories) stroke_polyline(cr, map, track);
+    set_gray(cr, 0);
+    const double w = style.line_width;
+    const double dashed[] = {6 * w, 3.5 * w};
+    const double dash_dot[] = {6 * w, 2.5 * w, 1.2 * w, 2.5 * w};
+    cairo_set_line_width(cr, style.line_width * 1.5);
+    cairo_set_dash(cr, dashed, 2, 0);
+    for (const auto& line : diagram.small_nullcline) stroke_polyline(cr, map, line);
+    cairo_set_dash(cr, dash_dot, 4, 0);
+    for (const auto& line : diagram.large_nullcline) stroke_polyline(cr, map, line);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    for (const auto& point : diagram.fixed_points) {
+        const Point p = map(point.at.x, point.at.y);
+        cairo_new_path(cr);
+        cairo_arc(cr, p.x, p.y, style.font_size * 0.35, 0, 2 * M_PI);
+        set_gray(cr, point.stable ? 0 : 1);
+        cairo_fill_preserve(cr);
+        set_gray(cr, 0);
+        cairo_set_line_width(cr, style.line_width);
+        cairo_stroke(cr);
+        char* label = g_markup_escape_text(point.label.c_str(), -1);
+        text.draw(std::string("<b>") + label + "</b>", p.x + style.font_size * 0.5,
+                  p.y - style.font_size * 0.5, Anchor::MiddleLeft);
+        g_free(label);
+    }
+    cairo_restore(cr);
+    return map;
+}
+
+} // namespace granclock::plot

@@ -1,0 +1,187 @@
+#include "granclock/scene_reader.hpp"
+#include "granclock/video.hpp"
+
+#include "ffmpeg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace granclock {
+namespace {
+
+struct CodecInfo {
+    std::string name;
+    std::vector<std::string> containers; // extensions
+    bool subsampled;                     // yuv420p: even width and height
+    int crf_max;                         // 0: no CRF (lossless)
+    int crf_default;
+    std::vector<std::string> presets; // named presets, or empty with a numeric range
+    int preset_min, preset_max;
+    std::string preset_default;
+};
+
+const std::vector<CodecInfo>& codec_table() {
+    static const std::vector<CodecInfo> table{
+        {"libx264", {".mp4", ".mkv"}, true, 51, 20,
+         {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower",
+          "veryslow", "placebo"},
+         0, 0, "veryfast"},
+        {"libsvtav1", {".webm", ".mkv", ".mp4"}, true, 63, 35, {}, 0, 13, "10"},
+        {"libvpx-vp9", {".webm", ".mkv"}, true, 63, 32, {}, 0, 8, "6"},
+        {"ffv1", {".mkv"}, false, 0, 0, {}, 0, -1, ""},
+    };
+    return table;
+}
+
+const CodecInfo* find_codec(const std::string& name) {
+    for (const auto& info : codec_table())
+        if (info.name == name) return &info;
+    return nullptr;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+    std::string text;
+    for (const auto& word : words) text += (text.empty() ? "" : ", ") + word;
+    return text;
+}
+
+std::optional<SettingsProblem> check_preset(const CodecInfo& codec, const std::string& preset) {
+    if (preset.empty()) return std::nullopt;
+    if (codec.preset_max < codec.preset_min && codec.presets.empty())
+        return SettingsProblem{"preset", codec.name + " takes no preset (got '" + preset + "')"};
+    if (!codec.presets.empty()) {
+        if (std::find(codec.presets.begin(), codec.presets.end(), preset) != codec.presets.end())
+            return std::nullopt;
+        return SettingsProblem{"preset", "'" + preset + "' is not a " + codec.name +
+                                             " preset; allowed: " + joined(codec.presets)};
+    }
+    std::size_t used = 0;
+    int value = 0;
+    try {
+        value = std::stoi(preset, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != preset.size() || value < codec.preset_min || value > codec.preset_max)
+        return SettingsProblem{"preset", codec.name + " presets are integers from " +
+                                             std::to_string(codec.preset_min) + " to " +
+                                             std::to_string(codec.preset_max) + ", not '" +
+                                             preset + "'"};
+    return std::nullopt;
+}
+
+std::optional<SettingsProblem> check_codec_and_file(const CodecInfo* codec,
+                                                    const EncoderSettings& s,
+                                                    const std::string& path) {
+    if (codec == nullptr)
+        return SettingsProblem{"codec", "unknown codec '" + s.codec + "'; allowed: " +
+                                            joined(known_codecs())};
+    if (avcodec_find_encoder_by_name(s.codec.c_str()) == nullptr)
+        return SettingsProblem{"codec", "this FFmpeg build (libavcodec " LIBAVCODEC_IDENT
+                                        ") has no " + s.codec + " encoder"};
+    const std::string extension = std::filesystem::path(path).extension().string();
+    if (extension != ".mp4" && extension != ".webm" && extension != ".mkv")
+        return SettingsProblem{"file", "'" + path +
+                                           "': a movie file ends in .mp4, .webm or .mkv"};
+    const auto& allowed = codec->containers;
+    if (std::find(allowed.begin(), allowed.end(), extension) == allowed.end())
+        return SettingsProblem{"codec", s.codec + " cannot go into a " + extension +
+                                            " file; use " + joined(allowed)};
+    return std::nullopt;
+}
+
+std::optional<SettingsProblem> check_picture(const CodecInfo& codec, const EncoderSettings& s) {
+    if (!(s.fps > 0) || !std::isfinite(s.fps) || s.fps > 1000)
+        return SettingsProblem{"fps", "frame rate " + std::to_string(s.fps) +
+                                          " must be > 0 and at most 1000"};
+    for (const auto& [field, value] : {std::pair{"width", s.width}, {"height", s.height}}) {
+        if (value < 16 || value > 8192)
+            return SettingsProblem{field, std::to_string(value) + " pixels is not in [16, 8192]"};
+        if (codec.subsampled && value % 2 != 0)
+            return SettingsProblem{field, std::to_string(value) + " pixels is odd; " +
+                                              codec.name + " stores yuv420p, which needs even " +
+                                              "width and height"};
+    }
+    if (s.crf != -1 && (s.crf < 0 || s.crf > codec.crf_max))
+        return SettingsProblem{"crf", codec.crf_max == 0
+                                          ? codec.name + " is lossless and takes no crf"
+                                          : "crf " + std::to_string(s.crf) + " is not in [0, " +
+                                                std::to_string(codec.crf_max) + "] for " +
+                                                codec.name};
+    if (s.threads < 0 || s.threads > 64)
+        return SettingsProblem{"threads", std::to_string(s.threads) + " is not in [0, 64]"};
+    return std::nullopt;
+}
+
+} // namespace
+
+std::vector<std::string> known_codecs() {
+    std::vector<std::string> names;
+    for (const auto& info : codec_table()) names.push_back(info.name);
+    return names;
+}
+
+int default_crf(const std::string& codec) {
+    const CodecInfo* info = find_codec(codec);
+    return info ? info->crf_default : 0;
+}
+
+std::string default_preset(const std::string& codec) {
+    const CodecInfo* info = find_codec(codec);
+    return info ? info->preset_default : "";
+}
+
+std::optional<SettingsProblem> check_encoder_settings(const EncoderSettings& settings,
+                                                      const std::string& path) {
+    const CodecInfo* codec = find_codec(settings.codec);
+    if (auto problem = check_codec_and_file(codec, settings, path)) return problem;
+    if (auto problem = check_picture(*codec, settings)) return problem;
+    return check_preset(*codec, settings.preset);
+}
+
+MovieSettings read_movie_settings(SceneReader& r, const std::string& default_file) {
+    MovieSettings m;
+    m.enabled = r.has("movie");
+    m.file = r.text("movie.file", default_file);
+    EncoderSettings& e = m.encoder;
+    e.codec = r.text("movie.codec", e.codec, known_codecs());
+    e.crf = static_cast<int>(r.integer("movie.crf", e.crf, -1, 63));
+    e.preset = r.text("movie.preset", e.preset);
+    e.fps = r.number("movie.fps", e.fps, {0.0, 1000.0, true, false});
+    e.width = static_cast<int>(r.integer("movie.width", e.width, 16, 8192));
+    e.height = static_cast<int>(r.integer("movie.height", e.height, 16, 8192));
+    e.threads = static_cast<int>(r.integer("movie.threads", e.threads, 0, 64));
+    m.frame_interval = r.number("movie.frame_interval", m.frame_interval, positive());
+    m.plot_window = r.number("movie.plot_window", m.plot_window, non_negative());
+    m.orbit_panel = r.boolean("movie.orbit_panel", m.orbit_panel);
+    if (auto problem = check_encoder_settings(e, m.file))
+        throw r.error("movie." + problem->field, problem->message);
+    return m;
+}
+
+void apply_overrides(MovieSettings& m, const MovieOverrides& o) {
+    auto take = [](auto& field, const auto& value) {
+        if (value) field = *value;
+    };
+    take(m.file, o.file);
+    take(m.encoder.codec, o.codec);
+    take(m.encoder.preset, o.preset);
+    take(m.encoder.crf, o.crf);
+    take(m.encoder.width, o.width);
+    take(m.encoder.height, o.height);
+    take(m.encoder.threads, o.threads);
+    take(m.encoder.fps, o.fps);
+    take(m.frame_interval, o.frame_interval);
+    take(m.plot_window, o.plot_window);
+    take(m.orbit_panel, o.orbit_panel);
+    if (auto problem = check_encoder_settings(m.encoder, m.file))
+        throw InputError("--" + (problem->field == "file" ? std::string("movie") : problem->field) +
+                         ": " + problem->message);
+    if (!(m.frame_interval > 0))
+        throw InputError("--frame-interval: must be > 0, got " + std::to_string(m.frame_interval));
+    if (!(m.plot_window >= 0))
+        throw InputError("--plot-window: must be >= 0, got " + std::to_string(m.plot_window));
+}
+
+} // namespace granclock
