@@ -20,7 +20,9 @@ TextPainter::TextPainter(cairo_t* cr, double font_size)
     pango_font_description_free(font);
 }
 
-TextPainter::~TextPainter() { g_object_unref(layout_); }
+TextPainter::~TextPainter() {
+    g_object_unref(layout_);
+}
 
 Point TextPainter::size(const std::string& markup) {
     pango_layout_set_markup(layout_, markup.c_str(), -1);
@@ -34,12 +36,26 @@ void TextPainter::draw(const std::string& markup, double x, double y, Anchor anc
     const Point extent = size(markup);
     double dx = 0, dy = 0; // offset of the layout's top-left corner from the anchor
     switch (anchor) {
-    case Anchor::TopCenter: dx = -extent.x / 2; break;
-    case Anchor::TopLeft: break;
-    case Anchor::MiddleRight: dx = -extent.x; dy = -extent.y / 2; break;
-    case Anchor::MiddleLeft: dy = -extent.y / 2; break;
-    case Anchor::BottomCenter: dx = -extent.x / 2; dy = -extent.y; break;
-    case Anchor::Center: dx = -extent.x / 2; dy = -extent.y / 2; break;
+    case Anchor::TopCenter:
+        dx = -extent.x / 2;
+        break;
+    case Anchor::TopLeft:
+        break;
+    case Anchor::MiddleRight:
+        dx = -extent.x;
+        dy = -extent.y / 2;
+        break;
+    case Anchor::MiddleLeft:
+        dy = -extent.y / 2;
+        break;
+    case Anchor::BottomCenter:
+        dx = -extent.x / 2;
+        dy = -extent.y;
+        break;
+    case Anchor::Center:
+        dx = -extent.x / 2;
+        dy = -extent.y / 2;
+        break;
     }
     cairo_save(cr_);
     cairo_translate(cr_, x, y);
@@ -78,7 +94,9 @@ void clip_to(cairo_t* cr, const Rect& area) {
     cairo_clip(cr);
 }
 
-void set_gray(cairo_t* cr, double level) { cairo_set_source_rgb(cr, level, level, level); }
+void set_gray(cairo_t* cr, double level) {
+    cairo_set_source_rgb(cr, level, level, level);
+}
 
 void fill_white(cairo_t* cr, const Rect& area) {
     cairo_save(cr);

@@ -16,14 +16,15 @@ namespace granclock {
 
 void CountSeries::append_fractions(double t, std::array<double, kPopulationCount> fractions) {
     time.push_back(t);
-    for (int k = 0; k < kPopulationCount; ++k) n[k].push_back(fractions[k]);
+    for (int k = 0; k < kPopulationCount; ++k)
+        n[k].push_back(fractions[k]);
 }
 
 void CountSeries::append_counts(double t, std::array<int, 2> left, std::array<int, 2> right) {
     auto share = [](int part, int total) { return total > 0 ? double(part) / total : 0.0; };
     const int n1 = left[0] + right[0], n2 = left[1] + right[1];
-    append_fractions(t, {share(left[0], n1), share(right[0], n1), share(left[1], n2),
-                         share(right[1], n2)});
+    append_fractions(
+        t, {share(left[0], n1), share(right[0], n1), share(left[1], n2), share(right[1], n2)});
 }
 
 struct PlotCanvas::Impl {
@@ -70,24 +71,31 @@ PlotCanvas::PlotCanvas(PlotCanvas&&) noexcept = default;
 PlotCanvas& PlotCanvas::operator=(PlotCanvas&&) noexcept = default;
 PlotCanvas::~PlotCanvas() = default;
 
-int PlotCanvas::width() const { return cairo_image_surface_get_width(impl_->surface); }
-int PlotCanvas::height() const { return cairo_image_surface_get_height(impl_->surface); }
+int PlotCanvas::width() const {
+    return cairo_image_surface_get_width(impl_->surface);
+}
+int PlotCanvas::height() const {
+    return cairo_image_surface_get_height(impl_->surface);
+}
 
 DataToDevice PlotCanvas::draw_count_plot(const CountSeries& series,
                                          const CountPlotOptions& options) {
-    return impl_->draw([&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-        return plot::draw_count_plot(cr, text, style, area, series, options);
-    });
+    return impl_->draw(
+        [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+            return plot::draw_count_plot(cr, text, style, area, series, options);
+        });
 }
 DataToDevice PlotCanvas::draw_orbit(const CountSeries& series, const OrbitPlotOptions& options) {
-    return impl_->draw([&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-        return plot::draw_orbit(cr, text, style, area, series, options);
-    });
+    return impl_->draw(
+        [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+            return plot::draw_orbit(cr, text, style, area, series, options);
+        });
 }
 DataToDevice PlotCanvas::draw_flow_diagram(const FlowDiagram& diagram) {
-    return impl_->draw([&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-        return plot::draw_flow_diagram(cr, text, style, area, diagram);
-    });
+    return impl_->draw(
+        [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+            return plot::draw_flow_diagram(cr, text, style, area, diagram);
+        });
 }
 
 void PlotCanvas::draw_text_line(const std::string& markup) {
@@ -134,8 +142,10 @@ constexpr double kPngDpi = 300;
 
 cairo_surface_t* create_file_surface(const std::string& kind, const std::string& temp,
                                      FigureSize size) {
-    if (kind == ".pdf") return cairo_pdf_surface_create(temp.c_str(), size.width_pt, size.height_pt);
-    if (kind == ".svg") return cairo_svg_surface_create(temp.c_str(), size.width_pt, size.height_pt);
+    if (kind == ".pdf")
+        return cairo_pdf_surface_create(temp.c_str(), size.width_pt, size.height_pt);
+    if (kind == ".svg")
+        return cairo_svg_surface_create(temp.c_str(), size.width_pt, size.height_pt);
     const double scale = kPngDpi / 72;
     return cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(size.width_pt * scale + 0.5),
                                       int(size.height_pt * scale + 0.5));
@@ -160,8 +170,8 @@ void save_figure(const std::string& path, FigureSize size, const Drawing& drawin
         drawing(cr, text, style, page);
     }
     cairo_destroy(cr);
-    cairo_status_t status = kind == ".png" ? cairo_surface_write_to_png(surface, temp.c_str())
-                                           : CAIRO_STATUS_SUCCESS;
+    cairo_status_t status =
+        kind == ".png" ? cairo_surface_write_to_png(surface, temp.c_str()) : CAIRO_STATUS_SUCCESS;
     cairo_surface_finish(surface);
     if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);
@@ -176,20 +186,23 @@ void save_figure(const std::string& path, FigureSize size, const Drawing& drawin
 
 void save_count_plot(const std::string& path, const CountSeries& series,
                      const CountPlotOptions& options, FigureSize size) {
-    save_figure(path, size, [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-        plot::draw_count_plot(cr, text, style, area, series, options);
-    });
+    save_figure(path, size,
+                [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+                    plot::draw_count_plot(cr, text, style, area, series, options);
+                });
 }
-void save_orbit(const std::string& path, const CountSeries& series,
-                const OrbitPlotOptions& options, FigureSize size) {
-    save_figure(path, size, [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-        plot::draw_orbit(cr, text, style, area, series, options);
-    });
+void save_orbit(const std::string& path, const CountSeries& series, const OrbitPlotOptions& options,
+                FigureSize size) {
+    save_figure(path, size,
+                [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+                    plot::draw_orbit(cr, text, style, area, series, options);
+                });
 }
 void save_flow_diagram(const std::string& path, const FlowDiagram& diagram, FigureSize size) {
-    save_figure(path, size, [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-        plot::draw_flow_diagram(cr, text, style, area, diagram);
-    });
+    save_figure(path, size,
+                [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+                    plot::draw_flow_diagram(cr, text, style, area, diagram);
+                });
 }
 
 } // namespace granclock

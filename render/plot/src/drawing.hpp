@@ -32,8 +32,7 @@ class TextPainter {
     TextPainter& operator=(const TextPainter&) = delete;
 
     // Draws Pango markup with its anchor at (x, y); rotated by -90 degrees when vertical.
-    void draw(const std::string& markup, double x, double y, Anchor anchor,
-              bool vertical = false);
+    void draw(const std::string& markup, double x, double y, Anchor anchor, bool vertical = false);
     Point size(const std::string& markup); // width, height in device units
 
   private:

@@ -64,7 +64,8 @@ void draw_legend_row(cairo_t* cr, TextPainter& text, const Style& style, const R
     const double gap = style.font_size * 0.5;
     const double spacing = style.font_size * 1.4;
     double total = 0;
-    for (const auto& label : kPopulationLabel) total += sample + gap + text.size(label).x;
+    for (const auto& label : kPopulationLabel)
+        total += sample + gap + text.size(label).x;
     total += spacing * (kPopulationCount - 1);
     double x = area.x + area.width - total;
     const double y = area.y - text.size("0").y * 0.75;
@@ -210,16 +211,19 @@ DataToDevice draw_flow_diagram(cairo_t* cr, TextPainter& text, const Style& styl
     }
     cairo_set_line_width(cr, style.line_width * 1.2);
     set_gray(cr, 0.55);
-    for (const auto& track : diagram.trajectories) stroke_polyline(cr, map, track);
+    for (const auto& track : diagram.trajectories)
+        stroke_polyline(cr, map, track);
     set_gray(cr, 0);
     const double w = style.line_width;
     const double dashed[] = {6 * w, 3.5 * w};
     const double dash_dot[] = {6 * w, 2.5 * w, 1.2 * w, 2.5 * w};
     cairo_set_line_width(cr, style.line_width * 1.5);
     cairo_set_dash(cr, dashed, 2, 0);
-    for (const auto& line : diagram.small_nullcline) stroke_polyline(cr, map, line);
+    for (const auto& line : diagram.small_nullcline)
+        stroke_polyline(cr, map, line);
     cairo_set_dash(cr, dash_dot, 4, 0);
-    for (const auto& line : diagram.large_nullcline) stroke_polyline(cr, map, line);
+    for (const auto& line : diagram.large_nullcline)
+        stroke_polyline(cr, map, line);
     cairo_set_dash(cr, nullptr, 0, 0);
     for (const auto& point : diagram.fixed_points) {
         const Point p = map(point.at.x, point.at.y);

@@ -79,19 +79,21 @@ struct MovieFrameComposer::Impl {
 void MovieFrameComposer::Impl::place_view(const Image& view) {
     const int w = static_cast<int>(layout.view.width), h = static_cast<int>(layout.view.height);
     if (view.width == w && view.height == h) {
-        for (int y = 0; y < h; ++y) std::memcpy(frame.pixel(0, y), view.pixel(0, y), w * 4u);
+        for (int y = 0; y < h; ++y)
+            std::memcpy(frame.pixel(0, y), view.pixel(0, y), w * 4u);
         return;
     }
-    if (view.width <= 0 || view.height <= 0)
-        throw std::invalid_argument("compose: empty 3D view");
+    if (view.width <= 0 || view.height <= 0) throw std::invalid_argument("compose: empty 3D view");
     // Fit inside the view area keeping the aspect ratio, on black.
     const double scale = std::min(double(w) / view.width, double(h) / view.height);
-    const int fit_w = std::max(1, int(view.width * scale)), fit_h = std::max(1, int(view.height * scale));
+    const int fit_w = std::max(1, int(view.width * scale)),
+              fit_h = std::max(1, int(view.height * scale));
     const int x0 = (w - fit_w) / 2, y0 = (h - fit_h) / 2;
     for (int y = 0; y < h; ++y) {
         std::uint8_t* row = frame.pixel(0, y);
         std::memset(row, 0, w * 4u);
-        for (int x = 0; x < w; ++x) row[4 * x + 3] = 255;
+        for (int x = 0; x < w; ++x)
+            row[4 * x + 3] = 255;
     }
     view_scaler.reset(sws_getCachedContext(view_scaler.release(), view.width, view.height,
                                            AV_PIX_FMT_RGBA, fit_w, fit_h, AV_PIX_FMT_RGBA,
@@ -123,11 +125,15 @@ MovieFrameComposer::MovieFrameComposer(MovieFrameComposer&&) noexcept = default;
 MovieFrameComposer& MovieFrameComposer::operator=(MovieFrameComposer&&) noexcept = default;
 MovieFrameComposer::~MovieFrameComposer() = default;
 
-const MovieLayout& MovieFrameComposer::layout() const { return impl_->layout; }
-const DataToDevice& MovieFrameComposer::count_plot_mapping() const { return impl_->count_mapping; }
+const MovieLayout& MovieFrameComposer::layout() const {
+    return impl_->layout;
+}
+const DataToDevice& MovieFrameComposer::count_plot_mapping() const {
+    return impl_->count_mapping;
+}
 
-const Image& MovieFrameComposer::compose(const Image& view3d, const CountSeries& series,
-                                         double t, const Caption& caption) {
+const Image& MovieFrameComposer::compose(const Image& view3d, const CountSeries& series, double t,
+                                         const Caption& caption) {
     Impl& m = *impl_;
     m.place_view(view3d);
     const Rect& plot_area = m.layout.count_plot;

@@ -17,7 +17,7 @@ struct MoviePipeline::Impl {
     long capacity;
 
     std::mutex mutex;
-    std::condition_variable changed; // any change of the fields below
+    std::condition_variable changed;           // any change of the fields below
     std::deque<FrameJob> jobs;                 // pushed, not yet taken by a worker
     std::map<long, EncoderFramePtr> converted; // rendered, waiting for their turn
     long pushed = 0;
@@ -94,12 +94,13 @@ void MoviePipeline::Impl::encode() {
 
 MoviePipeline::MoviePipeline(MovieWriter& writer, FrameRendererFactory factory,
                              PipelineOptions options) {
-    const int workers =
-        options.workers > 0 ? options.workers
+    const int workers = options.workers > 0
+                            ? options.workers
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const long capacity = options.queue_capacity > 0 ? options.queue_capacity : 2L * workers + 2;
     impl_ = std::make_unique<Impl>(writer, std::move(factory), capacity);
-    for (int i = 0; i < workers; ++i) impl_->workers.emplace_back([this] { impl_->work(); });
+    for (int i = 0; i < workers; ++i)
+        impl_->workers.emplace_back([this] { impl_->work(); });
     impl_->encoder = std::thread([this] { impl_->encode(); });
 }
 
@@ -113,9 +114,8 @@ MoviePipeline::~MoviePipeline() {
 
 void MoviePipeline::push(FrameJob job) {
     std::unique_lock lock(impl_->mutex);
-    impl_->changed.wait(lock, [&] {
-        return impl_->error || impl_->pushed - impl_->encoded < impl_->capacity;
-    });
+    impl_->changed.wait(
+        lock, [&] { return impl_->error || impl_->pushed - impl_->encoded < impl_->capacity; });
     impl_->rethrow_error();
     job.index = impl_->pushed++;
     impl_->jobs.push_back(std::move(job));
@@ -130,7 +130,8 @@ void MoviePipeline::finish() {
         impl_->closing = true;
         impl_->changed.notify_all();
     }
-    for (auto& worker : impl_->workers) worker.join();
+    for (auto& worker : impl_->workers)
+        worker.join();
     impl_->encoder.join();
     impl_->rethrow_error();
     impl_->writer.finish();
@@ -145,7 +146,9 @@ namespace {
 
 volatile std::sig_atomic_t interrupt_flag = 0;
 
-extern "C" void on_interrupt(int) { interrupt_flag = 1; }
+extern "C" void on_interrupt(int) {
+    interrupt_flag = 1;
+}
 
 struct sigaction previous_int, previous_term;
 
@@ -167,6 +170,8 @@ InterruptGuard::~InterruptGuard() {
     sigaction(SIGTERM, &previous_term, nullptr);
 }
 
-bool interrupted() { return interrupt_flag != 0; }
+bool interrupted() {
+    return interrupt_flag != 0;
+}
 
 } // namespace granclock

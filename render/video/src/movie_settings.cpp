@@ -23,10 +23,16 @@ struct CodecInfo {
 
 const std::vector<CodecInfo>& codec_table() {
     static const std::vector<CodecInfo> table{
-        {"libx264", {".mp4", ".mkv"}, true, 51, 20,
+        {"libx264",
+         {".mp4", ".mkv"},
+         true,
+         51,
+         20,
          {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower",
           "veryslow", "placebo"},
-         0, 0, "veryfast"},
+         0,
+         0,
+         "veryfast"},
         {"libsvtav1", {".webm", ".mkv", ".mp4"}, true, 63, 35, {}, 0, 13, "10"},
         {"libvpx-vp9", {".webm", ".mkv"}, true, 63, 32, {}, 0, 8, "6"},
         {"ffv1", {".mkv"}, false, 0, 0, {}, 0, -1, ""},
@@ -42,7 +48,8 @@ const CodecInfo* find_codec(const std::string& name) {
 
 std::string joined(const std::vector<std::string>& words) {
     std::string text;
-    for (const auto& word : words) text += (text.empty() ? "" : ", ") + word;
+    for (const auto& word : words)
+        text += (text.empty() ? "" : ", ") + word;
     return text;
 }
 
@@ -66,28 +73,27 @@ std::optional<SettingsProblem> check_preset(const CodecInfo& codec, const std::s
     if (used != preset.size() || value < codec.preset_min || value > codec.preset_max)
         return SettingsProblem{"preset", codec.name + " presets are integers from " +
                                              std::to_string(codec.preset_min) + " to " +
-                                             std::to_string(codec.preset_max) + ", not '" +
-                                             preset + "'"};
+                                             std::to_string(codec.preset_max) + ", not '" + preset +
+                                             "'"};
     return std::nullopt;
 }
 
-std::optional<SettingsProblem> check_codec_and_file(const CodecInfo* codec,
-                                                    const EncoderSettings& s,
-                                                    const std::string& path) {
+std::optional<SettingsProblem>
+check_codec_and_file(const CodecInfo* codec, const EncoderSettings& s, const std::string& path) {
     if (codec == nullptr)
-        return SettingsProblem{"codec", "unknown codec '" + s.codec + "'; allowed: " +
-                                            joined(known_codecs())};
+        return SettingsProblem{"codec", "unknown codec '" + s.codec +
+                                            "'; allowed: " + joined(known_codecs())};
     if (avcodec_find_encoder_by_name(s.codec.c_str()) == nullptr)
         return SettingsProblem{"codec", "this FFmpeg build (libavcodec " LIBAVCODEC_IDENT
-                                        ") has no " + s.codec + " encoder"};
+                                        ") has no " +
+                                            s.codec + " encoder"};
     const std::string extension = std::filesystem::path(path).extension().string();
     if (extension != ".mp4" && extension != ".webm" && extension != ".mkv")
-        return SettingsProblem{"file", "'" + path +
-                                           "': a movie file ends in .mp4, .webm or .mkv"};
+        return SettingsProblem{"file", "'" + path + "': a movie file ends in .mp4, .webm or .mkv"};
     const auto& allowed = codec->containers;
     if (std::find(allowed.begin(), allowed.end(), extension) == allowed.end())
-        return SettingsProblem{"codec", s.codec + " cannot go into a " + extension +
-                                            " file; use " + joined(allowed)};
+        return SettingsProblem{"codec", s.codec + " cannot go into a " + extension + " file; use " +
+                                            joined(allowed)};
     return std::nullopt;
 }
 
@@ -99,16 +105,15 @@ std::optional<SettingsProblem> check_picture(const CodecInfo& codec, const Encod
         if (value < 16 || value > 8192)
             return SettingsProblem{field, std::to_string(value) + " pixels is not in [16, 8192]"};
         if (codec.subsampled && value % 2 != 0)
-            return SettingsProblem{field, std::to_string(value) + " pixels is odd; " +
-                                              codec.name + " stores yuv420p, which needs even " +
+            return SettingsProblem{field, std::to_string(value) + " pixels is odd; " + codec.name +
+                                              " stores yuv420p, which needs even " +
                                               "width and height"};
     }
     if (s.crf != -1 && (s.crf < 0 || s.crf > codec.crf_max))
-        return SettingsProblem{"crf", codec.crf_max == 0
-                                          ? codec.name + " is lossless and takes no crf"
-                                          : "crf " + std::to_string(s.crf) + " is not in [0, " +
-                                                std::to_string(codec.crf_max) + "] for " +
-                                                codec.name};
+        return SettingsProblem{
+            "crf", codec.crf_max == 0 ? codec.name + " is lossless and takes no crf"
+                                      : "crf " + std::to_string(s.crf) + " is not in [0, " +
+                                            std::to_string(codec.crf_max) + "] for " + codec.name};
     if (s.threads < 0 || s.threads > 64)
         return SettingsProblem{"threads", std::to_string(s.threads) + " is not in [0, 64]"};
     return std::nullopt;
@@ -118,7 +123,8 @@ std::optional<SettingsProblem> check_picture(const CodecInfo& codec, const Encod
 
 std::vector<std::string> known_codecs() {
     std::vector<std::string> names;
-    for (const auto& info : codec_table()) names.push_back(info.name);
+    for (const auto& info : codec_table())
+        names.push_back(info.name);
     return names;
 }
 

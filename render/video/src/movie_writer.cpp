@@ -17,7 +17,9 @@ namespace granclock {
 struct EncoderFrame {
     ffmpeg::Frame frame;
 };
-void EncoderFrameDeleter::operator()(EncoderFrame* frame) const { delete frame; }
+void EncoderFrameDeleter::operator()(EncoderFrame* frame) const {
+    delete frame;
+}
 
 namespace {
 
@@ -72,10 +74,9 @@ FrameConverter::~FrameConverter() = default;
 
 EncoderFramePtr FrameConverter::convert(const Image& image) {
     if (image.width != impl_->width || image.height != impl_->height)
-        throw std::invalid_argument("movie frame is " + std::to_string(image.width) + "x" +
-                                    std::to_string(image.height) + ", the movie " +
-                                    std::to_string(impl_->width) + "x" +
-                                    std::to_string(impl_->height));
+        throw std::invalid_argument(
+            "movie frame is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+            ", the movie " + std::to_string(impl_->width) + "x" + std::to_string(impl_->height));
     auto frame = ffmpeg::allocate_frame(impl_->width, impl_->height, impl_->format);
     const std::uint8_t* source[] = {image.rgba.data()};
     const int source_stride[] = {image.width * 4};
@@ -223,10 +224,18 @@ void MovieWriter::write(EncoderFramePtr frame) {
     impl_->send(picture);
 }
 
-void MovieWriter::finish() { impl_->finish(); }
-long MovieWriter::frames_written() const { return impl_->frames; }
-const std::string& MovieWriter::path() const { return impl_->path; }
-const EncoderSettings& MovieWriter::settings() const { return impl_->settings; }
+void MovieWriter::finish() {
+    impl_->finish();
+}
+long MovieWriter::frames_written() const {
+    return impl_->frames;
+}
+const std::string& MovieWriter::path() const {
+    return impl_->path;
+}
+const EncoderSettings& MovieWriter::settings() const {
+    return impl_->settings;
+}
 std::string MovieWriter::pixel_format() const {
     return av_get_pix_fmt_name(impl_->codec->pix_fmt);
 }

@@ -13,10 +13,10 @@ namespace granclock {
 
 struct Caption {
     double time = 0;
-    double vb = 0;     // V_b in units of sqrt(4 g r1)
-    double psi = 0;    // N1 / N2
-    int particles = 0; // N
-    std::string state; // e.g. "OSC"; empty: left out
+    double vb = 0;            // V_b in units of sqrt(4 g r1)
+    double psi = 0;           // N1 / N2
+    int particles = 0;        // N
+    std::string state;        // e.g. "OSC"; empty: left out
     std::string text() const; // Pango markup of the whole line
 };
 
@@ -31,9 +31,9 @@ struct LayoutOptions {
 
 // Where each part of the frame goes, in pixels of the frame.
 struct MovieLayout {
-    Rect view;       // the 3D view: render it at exactly this size to avoid scaling
+    Rect view; // the 3D view: render it at exactly this size to avoid scaling
     Rect count_plot;
-    Rect orbit;      // zero size without the orbit panel
+    Rect orbit; // zero size without the orbit panel
     Rect caption;
 };
 MovieLayout movie_layout(const LayoutOptions& options);

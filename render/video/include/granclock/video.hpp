@@ -21,13 +21,13 @@ class SceneReader;
 //   ffv1        FFV1, lossless RGB       .mkv         (archives, exact checks)
 struct EncoderSettings {
     std::string codec = "libx264";
-    int crf = -1;            // quality, lower is better; -1: the codec's default below
-    std::string preset;      // x264: ultrafast..veryslow; svtav1: 0..13; vp9: cpu-used 0..8;
-                             // empty: veryfast, 10, 6 (ffv1 takes none)
+    int crf = -1;       // quality, lower is better; -1: the codec's default below
+    std::string preset; // x264: ultrafast..veryslow; svtav1: 0..13; vp9: cpu-used 0..8;
+                        // empty: veryfast, 10, 6 (ffv1 takes none)
     double fps = 30;
     int width = 1920;
     int height = 1080;
-    int threads = 0;         // encoder threads; 0: let the encoder choose
+    int threads = 0; // encoder threads; 0: let the encoder choose
 };
 
 std::vector<std::string> known_codecs();
@@ -46,12 +46,12 @@ std::optional<SettingsProblem> check_encoder_settings(const EncoderSettings& set
 
 // Everything a scene's [movie] table says; the lead's command line may override fields.
 struct MovieSettings {
-    bool enabled = false;       // the scene has a [movie] table
-    std::string file;           // output path; the extension picks the container
+    bool enabled = false; // the scene has a [movie] table
+    std::string file;     // output path; the extension picks the container
     EncoderSettings encoder;
-    double frame_interval = 1;  // simulated time between movie frames, sqrt(r1/g)
-    double plot_window = 0;     // time span of the count plot; 0: the whole run
-    bool orbit_panel = false;   // add the n_{1r}-n_{2r} orbit under the count plot
+    double frame_interval = 1; // simulated time between movie frames, sqrt(r1/g)
+    double plot_window = 0;    // time span of the count plot; 0: the whole run
+    bool orbit_panel = false;  // add the n_{1r}-n_{2r} orbit under the count plot
 };
 
 // Reads movie.file (default `default_file`), movie.codec, movie.crf, movie.preset,
