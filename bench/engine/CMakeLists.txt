@@ -1,1 +1,3 @@
-# Benchmark of granclock_engine lands here.
+add_executable(engine_bench engine_bench.cpp)
+target_link_libraries(engine_bench PRIVATE granclock_engine granclock_scene)
+granclock_warnings(engine_bench)

@@ -1,1 +1,7 @@
-# Tests of the engine and scenes land here.
+granclock_add_test(test_engine
+  SOURCES test_polynomial.cpp test_collisions.cpp test_single_ball.cpp test_invariants.cpp
+          test_statistics.cpp test_reproducibility.cpp
+  LIBS granclock_engine
+  LABELS unit)
+target_include_directories(test_engine PRIVATE ${PROJECT_SOURCE_DIR}/sim/engine/src)
+granclock_add_test(test_scene SOURCES test_scene.cpp LIBS granclock_scene granclock_engine LABELS unit)

@@ -1,1 +1,664 @@
-// in progress
+#include "granclock/simulator.hpp"
+
+#include "calendar.hpp"
+#include "geometry.hpp"
+#include "placement.hpp"
+
+#include "granclock/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace granclock {
+
+std::string_view event_type_name(EventType type) {
+    switch (type) {
+    case EventType::Pair: return "pair";
+    case EventType::SideWall: return "side_wall";
+    case EventType::Ceiling: return "ceiling";
+    case EventType::Floor: return "floor";
+    case EventType::DividerFace: return "divider_face";
+    case EventType::HoleEdge: return "hole_edge";
+    case EventType::HoleCorner: return "hole_corner";
+    case EventType::CellCrossing: return "cell_crossing";
+    case EventType::Rebase: return "rebase";
+    }
+    return "unknown";
+}
+
+std::uint64_t EventStats::collisions() const {
+    std::uint64_t sum = 0;
+    for (EventType t : {EventType::Pair, EventType::SideWall, EventType::Ceiling, EventType::Floor,
+                        EventType::DividerFace, EventType::HoleEdge, EventType::HoleCorner})
+        sum += of(t);
+    return sum;
+}
+
+std::uint64_t EventStats::total() const {
+    std::uint64_t sum = 0;
+    for (auto n : count) sum += n;
+    return sum;
+}
+
+using detail::kNever;
+using detail::Vec3;
+
+namespace {
+
+struct Particle {
+    Vec3 x;                // centre at local time t
+    Vec3 v;                // velocity at local time t
+    double t = 0;          // local time of x, v
+    double last_collision = 0; // local time of the last collision (TC model)
+    std::uint32_t version = 0; // bumped whenever the velocity changes
+    int cell = -1, next = -1, prev = -1;
+    std::uint8_t species = 0;
+};
+
+// A particle's next event. Pair predictions are stale once the partner's version moved on.
+struct Prediction {
+    EventType type = EventType::CellCrossing;
+    int partner = -1;
+    std::uint32_t partner_version = 0;
+    int which = 0; // wall part, or the face of the cell it leaves (2 * axis + upward)
+};
+
+// Cell flags: which fixed parts a sphere in the cell can reach before leaving it.
+enum CellFlag : std::uint8_t {
+    kNearFloor = 16,
+    kNearCeiling = 32,
+    kNearDivider = 64,
+    kNearRim = 128, // the hole's edges and corners
+};
+
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+} // namespace
+
+struct Simulator::Impl {
+    System system;
+    EngineOptions options;
+    detail::ContainerGeometry geometry;
+    std::vector<Particle> particles;
+    std::vector<Prediction> predictions;
+    std::vector<double> prediction_time;
+    detail::Calendar calendar;
+    std::mt19937_64 rng;
+    EventStats stats;
+
+    double origin = 0; // absolute time of local time 0
+    double now = 0;    // local time
+    double floor_phase = 0; // saw-tooth phase at local time 0, in [0, period)
+
+    // Cells.
+    std::array<int, 3> cells{};
+    Vec3 cell_width{};
+    std::vector<int> cell_head;
+    std::vector<std::uint8_t> cell_flags;
+
+    CollisionObserver observer = nullptr;
+    void* observer_user = nullptr;
+
+    // Collapse guard.
+    std::uint64_t events_at_check = 0;
+    double time_at_check = 0;
+
+    Impl(const System& s, const EngineOptions& o) : system(s), options(o), geometry(s.container) {
+        setup_cells();
+    }
+
+    double radius(int i) const { return system.species[particles[i].species].radius; }
+    double mass(int i) const { return system.species[particles[i].species].mass; }
+    double g() const { return system.gravity; }
+
+    void load(const std::vector<std::uint8_t>& species, const std::vector<double>& x,
+              const std::vector<double>& v) {
+        const std::size_t n = species.size();
+        particles.assign(n, Particle{});
+        for (std::size_t i = 0; i < n; ++i) {
+            Particle& p = particles[i];
+            p.species = species[i];
+            p.x = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+            p.v = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+            p.last_collision = -kNever;
+        }
+    }
+
+    // ---- cells -------------------------------------------------------------------------
+
+    void setup_cells() {
+        const Container& c = system.container;
+        const double size = options.cell_size > 0 ? options.cell_size : 2 * system.max_radius();
+        // An even count along x puts the divider on a cell boundary.
+        cells[0] = std::max(2, 2 * static_cast<int>(std::floor(c.compartment_width / size)));
+        cells[1] = std::max(1, static_cast<int>(std::floor(c.depth / size)));
+        cells[2] = std::max(1, static_cast<int>(std::floor(c.height / size)));
+        cell_width = {c.length() / cells[0], c.depth / cells[1], c.height / cells[2]};
+        cell_head.assign(static_cast<std::size_t>(cells[0]) * cells[1] * cells[2], -1);
+        cell_flags.assign(cell_head.size(), 0);
+        for (int iz = 0; iz < cells[2]; ++iz)
+            for (int iy = 0; iy < cells[1]; ++iy)
+                for (int ix = 0; ix < cells[0]; ++ix)
+                    cell_flags[cell_index(ix, iy, iz)] = flags_of_cell(ix, iy, iz);
+    }
+
+    std::uint8_t flags_of_cell(int ix, int iy, int iz) const {
+        const Container& c = system.container;
+        const double reach = system.max_radius();
+        const double x0 = ix * cell_width[0], x1 = x0 + cell_width[0];
+        const double y0 = iy * cell_width[1], y1 = y0 + cell_width[1];
+        const double z0 = iz * cell_width[2], z1 = z0 + cell_width[2];
+        std::uint8_t f = 0;
+        if (ix == 0) f |= detail::kNearXLow;
+        if (ix == cells[0] - 1) f |= detail::kNearXHigh;
+        if (iy == 0) f |= detail::kNearYLow;
+        if (iy == cells[1] - 1) f |= detail::kNearYHigh;
+        const double stroke = system.drive.kind == DriveKind::SawTooth ? system.drive.amplitude : 0;
+        if (z0 - reach <= stroke) f |= kNearFloor;
+        if (z1 + reach >= c.height) f |= kNearCeiling;
+        if (x0 - reach <= c.divider_x() && x1 + reach >= c.divider_x()) {
+            f |= kNearDivider;
+            // The rim is reachable unless the cell, grown by a radius, lies wholly inside
+            // the hole or wholly away from it.
+            const bool touches_hole = y1 + reach >= c.hole_y_min() && y0 - reach <= c.hole_y_max() &&
+                                      z1 + reach >= c.hole_z_min() && z0 - reach <= c.hole_z_max();
+            const bool inside_hole = y0 - reach > c.hole_y_min() && y1 + reach < c.hole_y_max() &&
+                                     z0 - reach > c.hole_z_min() && z1 + reach < c.hole_z_max();
+            if (touches_hole && !inside_hole) f |= kNearRim;
+        }
+        return f;
+    }
+
+    int cell_index(int ix, int iy, int iz) const { return ix + cells[0] * (iy + cells[1] * iz); }
+    std::array<int, 3> cell_coords(int cell) const {
+        return {cell % cells[0], (cell / cells[0]) % cells[1], cell / (cells[0] * cells[1])};
+    }
+
+    void cell_insert(int i, int cell) {
+        Particle& p = particles[i];
+        p.cell = cell;
+        p.prev = -1;
+        p.next = cell_head[cell];
+        if (p.next >= 0) particles[p.next].prev = i;
+        cell_head[cell] = i;
+    }
+
+    void cell_remove(int i) {
+        Particle& p = particles[i];
+        if (p.prev >= 0)
+            particles[p.prev].next = p.next;
+        else
+            cell_head[p.cell] = p.next;
+        if (p.next >= 0) particles[p.next].prev = p.prev;
+    }
+
+    int cell_of_position(const Vec3& x) const {
+        std::array<int, 3> ic;
+        for (int d = 0; d < 3; ++d)
+            ic[d] = std::clamp(static_cast<int>(std::floor(x[d] / cell_width[d])), 0, cells[d] - 1);
+        return cell_index(ic[0], ic[1], ic[2]);
+    }
+
+    // ---- free flight -------------------------------------------------------------------
+
+    detail::Motion motion_at(int i, double t) const {
+        const Particle& p = particles[i];
+        const double dt = t - p.t;
+        return {{p.x[0] + p.v[0] * dt, p.x[1] + p.v[1] * dt,
+                 p.x[2] + (p.v[2] - 0.5 * g() * dt) * dt},
+                {p.v[0], p.v[1], p.v[2] - g() * dt},
+                g()};
+    }
+
+    void bring_to(int i, double t) {
+        const detail::Motion m = motion_at(i, t);
+        Particle& p = particles[i];
+        p.x = m.p;
+        p.v = m.v;
+        p.t = t;
+    }
+
+    double floor_height_at(double t) const {
+        if (system.drive.kind != DriveKind::SawTooth) return 0.0;
+        const double period = system.drive.period();
+        return system.drive.floor_speed() * std::fmod(t + floor_phase, period);
+    }
+
+    // ---- predictions -------------------------------------------------------------------
+
+    // Leaving the cell through one of its six faces.
+    void predict_cell_crossing(const detail::Motion& m, int cell, double& best, Prediction& out) const {
+        const auto ic = cell_coords(cell);
+        for (int d = 0; d < 2; ++d) {
+            if (m.v[d] > 0 && ic[d] < cells[d] - 1) {
+                const double tau = detail::time_to_reach(m.p[d], m.v[d], (ic[d] + 1) * cell_width[d]);
+                if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 2 * d + 1};
+            } else if (m.v[d] < 0 && ic[d] > 0) {
+                const double tau = detail::time_to_reach(m.p[d], m.v[d], ic[d] * cell_width[d]);
+                if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 2 * d};
+            }
+        }
+        if (ic[2] < cells[2] - 1) {
+            const double tau = detail::time_to_rise_to(m.p[2], m.v[2], m.g, (ic[2] + 1) * cell_width[2]);
+            if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 5};
+        }
+        if (ic[2] > 0) {
+            const double tau = detail::time_to_fall_to(m.p[2], m.v[2], m.g, ic[2] * cell_width[2]);
+            if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 4};
+        }
+    }
+
+    double floor_contact(const detail::Motion& m, double r, double horizon) const {
+        if (system.drive.kind != DriveKind::SawTooth)
+            return detail::time_to_fall_to(m.p[2], m.v[2], m.g, r);
+        // Saw-tooth: within each period the floor rises at v_b, so the gap is a quadratic
+        // there; periods are searched one by one, from when the sphere is low enough.
+        const double stroke = system.drive.amplitude, vb = system.drive.floor_speed();
+        const double period = system.drive.period();
+        double from = m.p[2] - r > stroke ? detail::time_to_fall_to(m.p[2], m.v[2], m.g, stroke + r) : 0.0;
+        while (from <= horizon) {
+            const double k = std::floor((now + from + floor_phase) / period);
+            const double start = k * period - floor_phase - now; // period start, from now
+            const double end = std::min(start + period, horizon);
+            detail::Polynomial gap{{m.p[2] - r + vb * start, m.v[2] - vb, -0.5 * m.g}, 2};
+            const double tau = detail::first_contact(gap, from, end);
+            if (tau != kNever) return tau;
+            from = start + period;
+        }
+        return kNever;
+    }
+
+    static double pair_contact(const detail::Motion& a, const detail::Motion& b, double sigma) {
+        const Vec3 dr{a.p[0] - b.p[0], a.p[1] - b.p[1], a.p[2] - b.p[2]};
+        const Vec3 dv{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
+        const double approach = dot(dr, dv);
+        if (approach >= 0) return kNever;
+        const double gap = dot(dr, dr) - sigma * sigma;
+        if (gap <= 0) return 0.0; // overlapping by round-off and closing: collide now
+        const double speed2 = dot(dv, dv);
+        const double disc = approach * approach - speed2 * gap;
+        if (disc < 0) return kNever;
+        return gap / (-approach + std::sqrt(disc));
+    }
+
+    void predict(int i) {
+        const Particle& p = particles[i];
+        const detail::Motion m = motion_at(i, now);
+        const double r = radius(i);
+        const std::uint8_t flags = cell_flags[p.cell];
+        double best = kNever;
+        Prediction next;
+        predict_cell_crossing(m, p.cell, best, next);
+
+        if (flags & 15) {
+            const auto wall = geometry.side_walls(m, r, flags & 15);
+            if (wall.tau < best) best = wall.tau, next = {EventType::SideWall, -1, 0, wall.which};
+        }
+        if (flags & kNearCeiling) {
+            const double tau = geometry.ceiling(m, r);
+            if (tau < best) best = tau, next = {EventType::Ceiling, -1, 0, 0};
+        }
+        if (flags & kNearFloor) {
+            const double tau = floor_contact(m, r, best);
+            if (tau < best) best = tau, next = {EventType::Floor, -1, 0, 0};
+        }
+        if (flags & kNearDivider) {
+            const auto part = geometry.divider(m, r, best, (flags & kNearRim) != 0);
+            if (part.tau < best) best = part.tau, next = {part.type, -1, 0, part.which};
+        }
+        predict_pairs(i, m, r, best, next);
+
+        predictions[i] = next;
+        prediction_time[i] = now + best;
+    }
+
+    void predict_pairs(int i, const detail::Motion& m, double r, double& best, Prediction& next) const {
+        const auto ic = cell_coords(particles[i].cell);
+        for (int dz = -1; dz <= 1; ++dz) {
+            const int z = ic[2] + dz;
+            if (z < 0 || z >= cells[2]) continue;
+            for (int dy = -1; dy <= 1; ++dy) {
+                const int y = ic[1] + dy;
+                if (y < 0 || y >= cells[1]) continue;
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int x = ic[0] + dx;
+                    if (x < 0 || x >= cells[0]) continue;
+                    for (int j = cell_head[cell_index(x, y, z)]; j >= 0; j = particles[j].next) {
+                        if (j == i) continue;
+                        const double tau = pair_contact(m, motion_at(j, now), r + radius(j));
+                        if (tau < best)
+                            best = tau, next = {EventType::Pair, j, particles[j].version, 0};
+                    }
+                }
+            }
+        }
+    }
+
+    void reschedule(int i) {
+        predict(i);
+        calendar.update(i);
+    }
+
+    // ---- collisions --------------------------------------------------------------------
+
+    // The TC model: a collision is elastic when either partner collided less than t_c ago.
+    bool elastic_by_tc(int i) const {
+        return now - particles[i].last_collision < system.restitution.contact_duration;
+    }
+
+    void notify(EventType type, int a, int b, double e, const Vec3& n, const Vec3& va, const Vec3& vb) {
+        if (!observer) return;
+        const Vec3 none{};
+        observer({type, a, b, origin + now, e, n, va, particles[a].v, b >= 0 ? vb : none,
+                  b >= 0 ? particles[b].v : none},
+                 observer_user);
+    }
+
+    void collide_pair(int i, int j) {
+        bring_to(i, now);
+        bring_to(j, now);
+        Particle& a = particles[i];
+        Particle& b = particles[j];
+        Vec3 n{a.x[0] - b.x[0], a.x[1] - b.x[1], a.x[2] - b.x[2]};
+        const double dist = std::sqrt(dot(n, n));
+        for (double& c : n) c /= dist;
+        const double e = elastic_by_tc(i) || elastic_by_tc(j) ? 1.0 : system.restitution.particle;
+        const Vec3 va = a.v, vb = b.v;
+        const double vn = (va[0] - vb[0]) * n[0] + (va[1] - vb[1]) * n[1] + (va[2] - vb[2]) * n[2];
+        const double ma = mass(i), mb = mass(j);
+        const double impulse = (1 + e) * vn / (ma + mb); // per unit mass product
+        for (int d = 0; d < 3; ++d) {
+            a.v[d] -= impulse * mb * n[d];
+            b.v[d] += impulse * ma * n[d];
+        }
+        a.last_collision = b.last_collision = now;
+        ++a.version;
+        ++b.version;
+        notify(EventType::Pair, i, j, e, n, va, vb);
+    }
+
+    // Reflects the normal velocity off a fixed wall part with normal n (towards the centre).
+    void collide_fixed(int i, EventType type, const Vec3& n) {
+        Particle& a = particles[i];
+        const double e = elastic_by_tc(i) ? 1.0 : system.restitution.wall;
+        const Vec3 va = a.v;
+        const double vn = dot(a.v, n);
+        if (vn < 0)
+            for (int d = 0; d < 3; ++d) a.v[d] -= (1 + e) * vn * n[d];
+        finish_wall_collision(i, type, e, n, va);
+    }
+
+    void collide_floor(int i) {
+        Particle& a = particles[i];
+        const Vec3 va = a.v;
+        double e = 1.0;
+        if (system.drive.kind == DriveKind::Thermal) {
+            // Re-emitted from a wall Maxwellian: flux-weighted normal speed, Gaussian tangential.
+            const double spread = std::sqrt(system.drive.temperature / mass(i));
+            a.v[0] = spread * detail::standard_normal(rng);
+            a.v[1] = spread * detail::standard_normal(rng);
+            a.v[2] = spread * std::sqrt(-2.0 * std::log(1.0 - detail::uniform01(rng)));
+        } else {
+            // The floor moves up at v_b at every hit (SPEC): v' = (1 + e) v_b - e v.
+            e = elastic_by_tc(i) ? 1.0 : system.restitution.wall;
+            const double vb = system.drive.floor_speed();
+            if (a.v[2] < vb) a.v[2] = (1 + e) * vb - e * a.v[2];
+        }
+        finish_wall_collision(i, EventType::Floor, e, {0, 0, 1}, va);
+    }
+
+    void finish_wall_collision(int i, EventType type, double e, const Vec3& n, const Vec3& before) {
+        Particle& a = particles[i];
+        a.last_collision = now;
+        ++a.version;
+        notify(type, i, -1, e, n, before, {});
+    }
+
+    // ---- the event loop ----------------------------------------------------------------
+
+    void process_next() {
+        const int i = calendar.earliest();
+        const Prediction event = predictions[i];
+        const double t = prediction_time[i];
+        if (event.type == EventType::Pair &&
+            particles[event.partner].version != event.partner_version) {
+            ++stats.stale;
+            reschedule(i);
+            return;
+        }
+        now = t;
+        ++stats.count[static_cast<int>(event.type)];
+        switch (event.type) {
+        case EventType::Pair:
+            collide_pair(i, event.partner);
+            reschedule(i);
+            reschedule(event.partner);
+            return;
+        case EventType::CellCrossing: cross_cell(i, event.which); break;
+        case EventType::SideWall:
+            bring_to(i, now);
+            collide_fixed(i, event.type, geometry.side_wall_normal(event.which));
+            break;
+        case EventType::Ceiling:
+            bring_to(i, now);
+            collide_fixed(i, event.type, {0, 0, -1});
+            break;
+        case EventType::Floor:
+            bring_to(i, now);
+            collide_floor(i);
+            break;
+        case EventType::DividerFace:
+        case EventType::HoleEdge:
+        case EventType::HoleCorner:
+            bring_to(i, now);
+            collide_fixed(i, event.type, geometry.divider_normal(event.which, particles[i].x));
+            break;
+        case EventType::Rebase: break;
+        }
+        reschedule(i);
+    }
+
+    void cross_cell(int i, int face) {
+        auto ic = cell_coords(particles[i].cell);
+        ic[face / 2] += (face % 2) ? 1 : -1;
+        cell_remove(i);
+        cell_insert(i, cell_index(ic[0], ic[1], ic[2]));
+    }
+
+    void process_until(double t_local) {
+        while (prediction_time[calendar.earliest()] <= t_local) {
+            process_next();
+            guard_against_collapse();
+        }
+        now = t_local;
+    }
+
+    void guard_against_collapse() {
+        constexpr std::uint64_t kWindow = 1u << 22;
+        const std::uint64_t processed = stats.total() + stats.stale;
+        if (processed - events_at_check < kWindow) return;
+        const double elapsed = origin + now - time_at_check;
+        if (elapsed < 1e-6) {
+            std::ostringstream what;
+            what << "simulated time stopped advancing at t = " << origin + now << " ("
+                 << kWindow << " events within " << elapsed
+                 << "): inelastic collapse; raise collisions.contact_duration (TC model)";
+            throw RunError(what.str());
+        }
+        events_at_check = processed;
+        time_at_check = origin + now;
+    }
+
+    // All spheres brought to `now`, which becomes the new time origin; cells and the
+    // calendar are rebuilt from the positions alone, so that a run resumed from this
+    // state continues exactly as this one does.
+    void rebase() {
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            bring_to(static_cast<int>(i), now);
+            particles[i].t = 0;
+            particles[i].last_collision -= now;
+        }
+        origin += now;
+        set_floor_phase();
+        now = 0;
+        ++stats.count[static_cast<int>(EventType::Rebase)];
+        rebuild();
+    }
+
+    // The saw-tooth phase at the time origin (fmod is exact, so a resumed run agrees).
+    void set_floor_phase() {
+        if (system.drive.kind == DriveKind::SawTooth)
+            floor_phase = std::fmod(origin, system.drive.period());
+    }
+
+    void rebuild() {
+        std::fill(cell_head.begin(), cell_head.end(), -1);
+        for (std::size_t i = 0; i < particles.size(); ++i)
+            cell_insert(static_cast<int>(i), cell_of_position(particles[i].x));
+        predictions.assign(particles.size(), Prediction{});
+        prediction_time.assign(particles.size(), kNever);
+        for (std::size_t i = 0; i < particles.size(); ++i) predict(static_cast<int>(i));
+        calendar.reset(&prediction_time);
+        events_at_check = stats.total() + stats.stale;
+        time_at_check = origin;
+    }
+
+    void advance_to(double t_absolute) {
+        while (t_absolute - origin > options.rebase_interval) {
+            process_until(options.rebase_interval);
+            rebase();
+        }
+        process_until(t_absolute - origin);
+    }
+};
+
+// ---- public interface ------------------------------------------------------------------
+
+Simulator::Simulator(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Simulator::Simulator(const System& system, const EngineOptions& options,
+                     const InitialState& initial)
+    : impl_(std::make_unique<Impl>(system, options)) {
+    impl_->rng.seed(initial.seed);
+    const detail::ParticleSet set = detail::place_initial(system, initial, impl_->rng);
+    impl_->load(set.species, set.position, set.velocity);
+    impl_->rebuild();
+}
+
+Simulator::Simulator(const System& system, const EngineOptions& options, const EngineState& state)
+    : impl_(std::make_unique<Impl>(system, options)) {
+    const std::size_t n = state.species.size();
+    if (state.position.size() != 3 * n || state.velocity.size() != 3 * n ||
+        state.since_last_collision.size() != n)
+        throw InputError("checkpoint: inconsistent array sizes");
+    impl_->load(state.species, state.position, state.velocity);
+    for (std::size_t i = 0; i < n; ++i)
+        impl_->particles[i].last_collision = -state.since_last_collision[i];
+    std::istringstream rng_text(state.rng_state);
+    rng_text >> impl_->rng;
+    if (!rng_text) throw InputError("checkpoint: unreadable random-number state");
+    impl_->stats = state.stats;
+    impl_->origin = state.time;
+    impl_->set_floor_phase();
+    impl_->rebuild();
+}
+
+Simulator Simulator::from_particles(const System& system, const EngineOptions& options,
+                                    std::vector<std::uint8_t> species,
+                                    std::vector<double> position, std::vector<double> velocity,
+                                    std::uint64_t seed) {
+    auto impl = std::make_unique<Impl>(system, options);
+    impl->rng.seed(seed);
+    impl->load(species, position, velocity);
+    impl->rebuild();
+    return Simulator(std::move(impl));
+}
+
+Simulator::Simulator(Simulator&&) noexcept = default;
+Simulator& Simulator::operator=(Simulator&&) noexcept = default;
+Simulator::~Simulator() = default;
+
+void Simulator::advance_to(double t) { impl_->advance_to(t); }
+
+void Simulator::advance_events(std::uint64_t count) {
+    for (std::uint64_t k = 0; k < count; ++k) {
+        if (impl_->now > impl_->options.rebase_interval) impl_->rebase();
+        impl_->process_next();
+        impl_->guard_against_collapse();
+    }
+}
+
+double Simulator::time() const { return impl_->origin + impl_->now; }
+int Simulator::particle_count() const { return static_cast<int>(impl_->particles.size()); }
+const System& Simulator::system() const { return impl_->system; }
+const EventStats& Simulator::stats() const { return impl_->stats; }
+double Simulator::floor_height() const { return impl_->floor_height_at(impl_->now); }
+
+Counts Simulator::counts() const {
+    Counts c;
+    c.time = time();
+    const double divider = impl_->system.container.divider_x();
+    for (int i = 0; i < particle_count(); ++i) {
+        const auto m = impl_->motion_at(i, impl_->now);
+        auto& side = m.p[0] < divider ? c.left : c.right;
+        ++side[impl_->particles[i].species];
+    }
+    return c;
+}
+
+Energy Simulator::energy() const {
+    Energy e;
+    e.time = time();
+    for (int i = 0; i < particle_count(); ++i) {
+        const auto m = impl_->motion_at(i, impl_->now);
+        const double mass = impl_->mass(i);
+        e.kinetic += 0.5 * mass * dot(m.v, m.v);
+        e.potential += mass * impl_->g() * m.p[2];
+    }
+    return e;
+}
+
+void Simulator::positions(std::vector<float>& xyz) const {
+    xyz.resize(3 * impl_->particles.size());
+    for (int i = 0; i < particle_count(); ++i) {
+        const auto m = impl_->motion_at(i, impl_->now);
+        for (int d = 0; d < 3; ++d) xyz[3 * i + d] = static_cast<float>(m.p[d]);
+    }
+}
+
+std::array<double, 3> Simulator::position_of(int i) const { return impl_->motion_at(i, impl_->now).p; }
+std::array<double, 3> Simulator::velocity_of(int i) const { return impl_->motion_at(i, impl_->now).v; }
+std::uint8_t Simulator::species_of(int i) const { return impl_->particles[i].species; }
+
+EngineState Simulator::checkpoint() {
+    impl_->rebase();
+    EngineState s;
+    s.time = impl_->origin;
+    const std::size_t n = impl_->particles.size();
+    s.species.resize(n);
+    s.position.resize(3 * n);
+    s.velocity.resize(3 * n);
+    s.since_last_collision.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Particle& p = impl_->particles[i];
+        s.species[i] = p.species;
+        for (int d = 0; d < 3; ++d) {
+            s.position[3 * i + d] = p.x[d];
+            s.velocity[3 * i + d] = p.v[d];
+        }
+        s.since_last_collision[i] = -p.last_collision;
+    }
+    std::ostringstream rng_text;
+    rng_text << impl_->rng;
+    s.rng_state = rng_text.str();
+    s.stats = impl_->stats;
+    return s;
+}
+
+void Simulator::set_collision_observer(CollisionObserver observer, void* user) {
+    impl_->observer = observer;
+    impl_->observer_user = user;
+}
+
+} // namespace granclock

@@ -1,0 +1,79 @@
+// Conservation and containment over long runs of the full geometry.
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace granclock;
+
+TEST_CASE("elastic gas in the closed box conserves energy over a million events", "[invariants]") {
+    SceneReader reader(default_scene_text(), "<embedded>",
+                       {"collisions.particle_restitution=1.0", "collisions.wall_restitution=1.0",
+                        "drive.vb=0.0", "initial.temperature=20.0"});
+    const Scene scene = read_scene(reader);
+    Simulator sim(scene.system, scene.engine, scene.initial);
+    const double e0 = sim.energy().total();
+    double worst = 0;
+    for (int block = 0; block < 20; ++block) {
+        sim.advance_events(50'000);
+        worst = std::max(worst, std::abs(sim.energy().total() - e0) / e0);
+    }
+    INFO("events " << sim.stats().total() << ", divider/edge hits "
+                   << sim.stats().of(EventType::DividerFace) + sim.stats().of(EventType::HoleEdge));
+    CHECK(sim.stats().total() >= 1'000'000);
+    CHECK(sim.stats().of(EventType::Pair) > 10'000);
+    CHECK(sim.stats().of(EventType::HoleEdge) > 0);
+    CHECK(worst < 1e-9);
+}
+
+namespace {
+
+// Largest violation (in r1) of: no overlap, inside the box, through the divider only
+// within the hole.
+double worst_violation(const Simulator& sim) {
+    const System& s = sim.system();
+    const Container& c = s.container;
+    const int n = sim.particle_count();
+    std::vector<std::array<double, 3>> x(n);
+    std::vector<double> r(n);
+    for (int i = 0; i < n; ++i) x[i] = sim.position_of(i), r[i] = s.species[sim.species_of(i)].radius;
+    double worst = 0;
+    for (int i = 0; i < n; ++i) {
+        const double floor = sim.floor_height();
+        worst = std::max({worst, r[i] - x[i][0], x[i][0] + r[i] - c.length(), r[i] - x[i][1],
+                          x[i][1] + r[i] - c.depth, floor + r[i] - x[i][2], x[i][2] + r[i] - c.height});
+        const double dx = std::abs(x[i][0] - c.divider_x());
+        if (dx < r[i]) { // cut by the divider's plane: the cut disc must lie in the hole
+            const double rho = std::sqrt(r[i] * r[i] - dx * dx);
+            worst = std::max({worst, c.hole_y_min() - (x[i][1] - rho), x[i][1] + rho - c.hole_y_max(),
+                              c.hole_z_min() - (x[i][2] - rho), x[i][2] + rho - c.hole_z_max()});
+        }
+        for (int j = i + 1; j < n; ++j) {
+            const double d = std::hypot(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+            worst = std::max(worst, r[i] + r[j] - d);
+        }
+    }
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("no overlap, no escape, no crossing outside the hole over a long driven run",
+          "[invariants]") {
+    for (const char* drive : {"zero-amplitude", "saw-tooth"}) {
+        SceneReader reader(default_scene_text(), "<embedded>",
+                           {std::string("drive.kind=") + drive, "drive.amplitude=0.5",
+                            "drive.vb=0.5", "initial.seed=7"});
+        const Scene scene = read_scene(reader);
+        Simulator sim(scene.system, scene.engine, scene.initial);
+        double worst = 0;
+        for (double t = 0.5; t <= 400; t += 0.5) {
+            sim.advance_to(t);
+            worst = std::max(worst, worst_violation(sim));
+        }
+        INFO(drive << ": events " << sim.stats().total());
+        CHECK(sim.stats().of(EventType::HoleEdge) > 0);
+        CHECK(worst < 1e-9);
+    }
+}

@@ -1,0 +1,81 @@
+// Scenes: every bad key is refused with the file, the key and what is allowed.
+#include "granclock/scene.hpp"
+#include "granclock/simulator.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace granclock;
+using Catch::Matchers::Contains;
+
+namespace {
+
+Scene read(const std::string& text, const std::vector<std::string>& sets = {}) {
+    SceneReader reader(text, "test.toml", sets);
+    Scene scene = read_scene(reader);
+    reader.finish();
+    return scene;
+}
+
+void require_refused(const std::string& text, const std::string& key, const std::string& what,
+                     const std::vector<std::string>& sets = {}) {
+    CHECK_THROWS_WITH(read(text, sets), Contains("test.toml") && Contains(key) && Contains(what));
+}
+
+} // namespace
+
+TEST_CASE("the default scene reads with the paper's values", "[scene]") {
+    const Scene s = read(default_scene_text());
+    CHECK(s.system.species[kSmall].count == 380);
+    CHECK(s.system.species[kLarge].count == 20);
+    CHECK(s.system.species[kLarge].mass == 8.0); // same material, twice the radius
+    CHECK(s.system.drive.floor_speed() == Approx(1.44));
+    CHECK(s.system.container.hole_z_min() == 35.0);
+    CHECK(s.system.restitution.particle == 0.9);
+}
+
+TEST_CASE("every scene in scenes/ reads and checks", "[scene]") {
+    int n = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(GRANCLOCK_SOURCE_DIR "/scenes")) {
+        if (entry.path().extension() != ".toml") continue;
+        INFO(entry.path());
+        SceneReader reader = SceneReader::from_file(entry.path().string());
+        CHECK_NOTHROW(read_scene(reader));
+        ++n;
+    }
+    CHECK(n >= 6);
+}
+
+TEST_CASE("bad scenes are refused with the file, the key and what is allowed", "[scene]") {
+    require_refused("[drive]\nvbb = 1.0\n", "drive.vbb", "unknown key");
+    require_refused("[drive]\nvb = \"fast\"\n", "drive.vb", "expected a number");
+    require_refused("[small]\nradius = -1.0\n", "small.radius", "> 0");
+    require_refused("[collisions]\nwall_restitution = 1.5\n", "collisions.wall_restitution", "[0, 1]");
+    require_refused("[container]\nhole_width = 60.0\n", "container.hole_width", "within the wall");
+    require_refused("[drive]\nkind = \"sinus\"\n", "drive.kind", "zero-amplitude, saw-tooth, thermal");
+    require_refused("[small]\ncount = 0\n[large]\ncount = 0\n", "small.count", "no spheres");
+    require_refused("name = \"x\"\n[drive\n", "test.toml:2", "not valid TOML");
+}
+
+TEST_CASE("--set overrides any key, and unknown ones are refused", "[scene]") {
+    const Scene s = read(default_scene_text(), {"drive.vb=0.88", "large.count=40", "name=other"});
+    CHECK(s.system.drive.vb == 0.88);
+    CHECK(s.system.species[kLarge].count == 40);
+    CHECK(s.name == "other");
+    require_refused(default_scene_text(), "drive.speed", "unknown key", {"drive.speed=3"});
+    CHECK_THROWS_WITH(read(default_scene_text(), {"novalue"}), Contains("key=value"));
+}
+
+TEST_CASE("a missing scene file is a clear error", "[scene]") {
+    CHECK_THROWS_AS(SceneReader::from_file("/nonexistent/scene.toml"), InputError);
+    CHECK_THROWS_WITH(SceneReader::from_file("/nonexistent/scene.toml"),
+                      Contains("/nonexistent/scene.toml"));
+}
+
+TEST_CASE("an initial state that cannot be placed is refused", "[scene]") {
+    const Scene s = read(default_scene_text(), {"small.count=20000", "initial.fill_height=20.0"});
+    CHECK_THROWS_AS(Simulator(s.system, s.engine, s.initial), InputError);
+    CHECK_THROWS_WITH(Simulator(s.system, s.engine, s.initial), Contains("initial.fill_height"));
+}

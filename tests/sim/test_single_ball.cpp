@@ -1,0 +1,118 @@
+// One ball against the analytic results: bounce series, hole edges and corners.
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace granclock;
+using testing::one_ball;
+using testing::plain_system;
+using testing::run_until_event;
+
+TEST_CASE("bounces on a fixed floor follow the analytic series", "[single-ball]") {
+    const double e = 0.9, r = 1.0, drop = 20.0;
+    Simulator sim = one_ball(plain_system(e, e), {10, 25, r + drop}, {0, 0, 0});
+    std::vector<double> hits;
+    sim.set_collision_observer(
+        [](const Simulator::CollisionRecord& c, void* user) {
+            static_cast<std::vector<double>*>(user)->push_back(c.time);
+        },
+        &hits);
+    sim.advance_to(40.0);
+    // First fall takes sqrt(2 h / g); after the k-th hit the speed is e^k sqrt(2 g h) and
+    // the flight lasts 2 v / g.
+    double t = std::sqrt(2 * drop), v = std::sqrt(2 * drop);
+    REQUIRE(hits.size() >= 10);
+    for (std::size_t k = 0; k < 10; ++k) {
+        CHECK(hits[k] == Approx(t).epsilon(1e-12));
+        v *= e;
+        t += 2 * v;
+    }
+}
+
+TEST_CASE("a ball thrown at the hole's bottom edge hits it at the analytic time and point",
+          "[single-ball]") {
+    const Container box;
+    const double r = 1.0, contact_time = 3.0, angle = 0.6; // normal tilted up by `angle`
+    // Contact state: centre at distance r from the edge line (x = 50, z = 35), moving in.
+    const std::array<double, 3> at{box.divider_x() - r * std::cos(angle), 25.0,
+                                   box.hole_z_min() + r * std::sin(angle)};
+    const std::array<double, 3> v_at{2.0, 0.3, -1.0};
+    // Integrate back under gravity to the start.
+    const std::array<double, 3> v0{v_at[0], v_at[1], v_at[2] + contact_time};
+    const std::array<double, 3> x0{at[0] - v_at[0] * contact_time, at[1] - v_at[1] * contact_time,
+                                   at[2] - v0[2] * contact_time + 0.5 * contact_time * contact_time};
+    Simulator sim = one_ball(plain_system(1, 1), x0, v0);
+    REQUIRE(run_until_event(sim, {EventType::HoleEdge, EventType::DividerFace, EventType::Floor,
+                                  EventType::SideWall},
+                            10));
+    CHECK(sim.stats().of(EventType::HoleEdge) == 1);
+    CHECK(sim.time() == Approx(contact_time).epsilon(1e-12));
+    const auto x = sim.position_of(0);
+    CHECK(x[0] == Approx(at[0]).epsilon(1e-11));
+    CHECK(x[1] == Approx(at[1]).epsilon(1e-11));
+    CHECK(x[2] == Approx(at[2]).epsilon(1e-11));
+    // Elastic reflection off the edge: the normal component reverses.
+    const auto v = sim.velocity_of(0);
+    const double nx = -std::cos(angle), nz = std::sin(angle);
+    CHECK(v[0] * nx + v[2] * nz == Approx(-(v_at[0] * nx + v_at[2] * nz)).epsilon(1e-11));
+    CHECK(v[1] == Approx(v_at[1]));
+}
+
+TEST_CASE("a ball aimed at a vertical edge hits it at the analytic time", "[single-ball]") {
+    const Container box;
+    // In the plane of the divider, moving towards the edge at y = y_min: contact when the
+    // centre is r away from it.
+    const double r = 1.0;
+    Simulator sim = one_ball(plain_system(1, 1), {box.divider_x(), 20, 50}, {0, -2.0, 5.0});
+    REQUIRE(run_until_event(sim, {EventType::HoleEdge, EventType::DividerFace}, 10));
+    CHECK(sim.time() == Approx((20 - box.hole_y_min() - r) / 2.0).epsilon(1e-12));
+    CHECK(sim.velocity_of(0)[1] == Approx(2.0));
+}
+
+TEST_CASE("a ball aimed at a corner touches it at the analytic time and point", "[single-ball]") {
+    const Container box;
+    const double r = 1.0, speed = 4.0;
+    // Flying along x with its centre's projection on the corner (y_min, z_min); the
+    // climb exactly cancels gravity's drop at the contact time.
+    const double t_contact = (box.divider_x() - r - 30.0) / speed;
+    const double vz = 0.5 * t_contact;
+    Simulator sim = one_ball(plain_system(1, 1), {30.0, box.hole_y_min(), box.hole_z_min()}, {speed, 0, vz});
+    REQUIRE(run_until_event(sim, {EventType::HoleEdge, EventType::DividerFace, EventType::HoleCorner},
+                            10));
+    CHECK(sim.time() == Approx(t_contact).epsilon(1e-12));
+    const auto x = sim.position_of(0);
+    CHECK(x[0] + r == Approx(box.divider_x()).epsilon(1e-12)); // touching point: the corner
+    CHECK(x[1] == Approx(box.hole_y_min()));
+    CHECK(x[2] == Approx(box.hole_z_min()).epsilon(1e-10));
+    CHECK(sim.velocity_of(0)[0] == Approx(-speed));
+}
+
+TEST_CASE("a ball thrown through the middle of the hole passes untouched", "[single-ball]") {
+    const Container box;
+    // Apex at the hole's centre when crossing the divider.
+    const double t_cross = 5.0, vx = 4.0;
+    const std::array<double, 3> x0{box.divider_x() - vx * t_cross, box.hole_center_y,
+                                   box.hole_center_z - 0.5 * t_cross * t_cross};
+    Simulator sim = one_ball(plain_system(1, 1), x0, {vx, 0, t_cross});
+    sim.advance_to(2 * t_cross - 0.5); // before it reaches the far wall
+    CHECK(sim.stats().of(EventType::DividerFace) == 0);
+    CHECK(sim.stats().of(EventType::HoleEdge) == 0);
+    CHECK(sim.stats().of(EventType::HoleCorner) == 0);
+    CHECK(sim.position_of(0)[0] > box.divider_x() + 1.0);
+    CHECK(sim.counts().right[kSmall] == 1);
+}
+
+TEST_CASE("a saw-tooth floor kicks at v_b and never lets a ball below it", "[single-ball]") {
+    System system = plain_system(1, 0.8);
+    system.drive = {DriveKind::SawTooth, 0.5, 0.2, 1.0};
+    Simulator sim = one_ball(system, {10, 25, 5}, {0, 0, 0});
+    double worst = 1e9;
+    for (double t = 0.01; t < 200; t += 0.01) {
+        sim.advance_to(t);
+        worst = std::min(worst, sim.position_of(0)[2] - 1.0 - sim.floor_height());
+    }
+    CHECK(worst > -1e-9);
+    CHECK(sim.stats().of(EventType::Floor) > 20);
+}
