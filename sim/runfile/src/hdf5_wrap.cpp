@@ -2,6 +2,7 @@
 
 #include "granclock/errors.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <numeric>
 
@@ -32,12 +33,28 @@ void check(herr_t status, const std::string& file, const std::string& object,
     if (status < 0) fail(file, object, what);
 }
 
-// Variable-length UTF-8 strings: h5py reads them as str.
-Handle text_type(const std::string& file, const std::string& object) {
+// Fixed-length UTF-8 strings padded with NULs. Not variable-length ones: HDF5 never frees
+// the heap space of a variable-length attribute that is replaced, so a file whose
+// checkpoint is rewritten would grow without bound.
+Handle text_type(std::size_t length, const std::string& file, const std::string& object) {
     Handle type = own(H5Tcopy(H5T_C_S1), H5Tclose, file, object, "cannot make a string type");
-    check(H5Tset_size(type.get(), H5T_VARIABLE), file, object, "cannot make a string type");
+    check(H5Tset_size(type.get(), std::max<std::size_t>(length, 1)), file, object,
+          "cannot make a string type");
+    check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), file, object, "cannot make a string type");
     check(H5Tset_cset(type.get(), H5T_CSET_UTF8), file, object, "cannot make a string type");
     return type;
+}
+
+// Reads a string attribute or dataset through `read(memory_type, buffer)`.
+template <class Read>
+std::string read_text(hid_t stored_type, const std::string& file, const std::string& object,
+                      Read read) {
+    if (H5Tget_class(stored_type) != H5T_STRING || H5Tis_variable_str(stored_type) != 0)
+        fail(file, object, "is not a fixed-length string");
+    std::string value(H5Tget_size(stored_type), '\0');
+    Handle type = text_type(value.size(), file, object);
+    check(read(type.get(), value.data()), file, object, "cannot read the string");
+    return value.substr(0, value.find('\0'));
 }
 
 Handle simple_space(const std::vector<hsize_t>& shape, const std::vector<hsize_t>& max_shape,
@@ -67,11 +84,14 @@ QuietErrors::QuietErrors() {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 
-QuietErrors::~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, previous_, previous_data_); }
+QuietErrors::~QuietErrors() {
+    H5Eset_auto2(H5E_DEFAULT, previous_, previous_data_);
+}
 
 void fail(const std::string& file, const std::string& object, const std::string& what) {
     const std::string detail = innermost_hdf5_message();
-    throw RunError(file + ": " + object + ": " + what + (detail.empty() ? "" : " (" + detail + ")"));
+    throw RunError(file + ": " + object + ": " + what +
+                   (detail.empty() ? "" : " (" + detail + ")"));
 }
 
 template <>
@@ -112,9 +132,9 @@ Group Group::create_file(const std::string& path) {
 
 Group Group::open_file(const std::string& path, bool writable) {
     const unsigned flags = writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY;
-    return Group(own(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose, path, "/",
-                     "cannot open the file"),
-                 path, "/");
+    return Group(
+        own(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose, path, "/", "cannot open the file"),
+        path, "/");
 }
 
 Group Group::create_group(const std::string& name) const {
@@ -200,11 +220,10 @@ void Group::set_text(const std::string& name, const std::string& value) const {
     // A string of another length needs a new attribute; the old one's space is reused.
     if (has_attribute(name))
         check(H5Adelete(id(), name.c_str()), file_, object, "cannot replace the attribute");
-    Handle type = text_type(file_, object);
+    Handle type = text_type(value.size(), file_, object);
     Handle attribute;
     create_attribute(name, type.get(), attribute);
-    const char* chars = value.c_str();
-    check(H5Awrite(attribute.get(), type.get(), &chars), file_, object,
+    check(H5Awrite(attribute.get(), type.get(), value.c_str()), file_, object,
           "cannot write the attribute");
 }
 
@@ -213,28 +232,17 @@ std::string Group::text(const std::string& name) const {
     Handle attribute = open_attribute(name);
     Handle stored = own(H5Aget_type(attribute.get()), H5Tclose, file_, object,
                         "cannot read the attribute's type");
-    if (H5Tget_class(stored.get()) != H5T_STRING) fail(object, "is not a string");
-    if (H5Tis_variable_str(stored.get()) > 0) {
-        Handle type = text_type(file_, object);
-        char* chars = nullptr;
-        check(H5Aread(attribute.get(), type.get(), &chars), file_, object,
-              "cannot read the attribute");
-        std::string value = chars != nullptr ? chars : "";
-        H5free_memory(chars);
-        return value;
-    }
-    std::string value(H5Tget_size(stored.get()), '\0');
-    check(H5Aread(attribute.get(), stored.get(), value.data()), file_, object,
-          "cannot read the attribute");
-    return value.substr(0, value.find('\0'));
+    return read_text(stored.get(), file_, object, [&](hid_t type, char* buffer) {
+        return H5Aread(attribute.get(), type, buffer);
+    });
 }
 
 // ---- Dataset -------------------------------------------------------------------------
 
 Dataset::Dataset(Handle handle, std::string file, std::string path)
     : handle_(std::move(handle)), file_(std::move(file)), path_(std::move(path)) {
-    Handle space = own(H5Dget_space(handle_.get()), H5Sclose, file_, path_,
-                       "cannot read the dataset's shape");
+    Handle space =
+        own(H5Dget_space(handle_.get()), H5Sclose, file_, path_, "cannot read the dataset's shape");
     const int rank = H5Sget_simple_extent_ndims(space.get());
     if (rank < 0) fail("cannot read the dataset's shape");
     shape_.resize(static_cast<std::size_t>(rank));
@@ -258,13 +266,13 @@ Dataset Dataset::create_rows(const Group& parent, const std::string& name, hid_t
           "cannot set the chunk shape");
     if (storage.deflate_level > 0) {
         check(H5Pset_shuffle(p), parent.file(), path, "cannot set the shuffle filter");
-        check(H5Pset_deflate(p, static_cast<unsigned>(storage.deflate_level)), parent.file(),
-              path, "cannot set deflate compression");
+        check(H5Pset_deflate(p, static_cast<unsigned>(storage.deflate_level)), parent.file(), path,
+              "cannot set deflate compression");
     }
-    return Dataset(own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT, p,
-                                  H5P_DEFAULT),
-                       H5Dclose, parent.file(), path, "cannot create the dataset"),
-                   parent.file(), path);
+    return Dataset(
+        own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT, p, H5P_DEFAULT),
+            H5Dclose, parent.file(), path, "cannot create the dataset"),
+        parent.file(), path);
 }
 
 void Dataset::write_array_raw(const Group& parent, const std::string& name,
@@ -282,6 +290,27 @@ void Dataset::write_array_raw(const Group& parent, const std::string& name,
                         H5Dclose, parent.file(), path, "cannot create the dataset"),
                     parent.file(), path);
     created.write_all_raw(data, type);
+}
+
+void Dataset::write_text(const Group& parent, const std::string& name, const std::string& value) {
+    const std::string path = parent.path_of(name);
+    Handle type = text_type(value.size(), parent.file(), path);
+    Handle space =
+        own(H5Screate(H5S_SCALAR), H5Sclose, parent.file(), path, "cannot make a dataspace");
+    Handle dataset = own(H5Dcreate2(parent.id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                    H5P_DEFAULT, H5P_DEFAULT),
+                         H5Dclose, parent.file(), path, "cannot create the dataset");
+    check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.c_str()),
+          parent.file(), path, "cannot write the dataset");
+}
+
+std::string Dataset::read_text(const Group& parent, const std::string& name) {
+    const Dataset dataset = open(parent, name);
+    Handle stored = own(H5Dget_type(dataset.handle_.get()), H5Tclose, parent.file(), dataset.path_,
+                        "cannot read the dataset's type");
+    return h5::read_text(stored.get(), parent.file(), dataset.path_, [&](hid_t type, char* out) {
+        return H5Dread(dataset.handle_.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out);
+    });
 }
 
 Dataset Dataset::open(const Group& parent, const std::string& name) {
@@ -302,8 +331,8 @@ void Dataset::write_all_raw(const void* data, hid_t type) const {
 }
 
 Handle Dataset::select_rows(hsize_t first, hsize_t count) const {
-    Handle space = own(H5Dget_space(handle_.get()), H5Sclose, file_, path_,
-                       "cannot read the dataset's shape");
+    Handle space =
+        own(H5Dget_space(handle_.get()), H5Sclose, file_, path_, "cannot read the dataset's shape");
     std::vector<hsize_t> start(shape_.size(), 0), extent = shape_;
     start[0] = first;
     extent[0] = count;
@@ -332,8 +361,7 @@ void Dataset::truncate(hsize_t rows_kept) {
     if (rows_kept >= rows()) return;
     std::vector<hsize_t> shrunk = shape_;
     shrunk[0] = rows_kept;
-    check(H5Dset_extent(handle_.get(), shrunk.data()), file_, path_,
-          "cannot shrink the dataset");
+    check(H5Dset_extent(handle_.get(), shrunk.data()), file_, path_, "cannot shrink the dataset");
     shape_ = shrunk;
 }
 

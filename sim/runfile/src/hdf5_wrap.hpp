@@ -48,8 +48,7 @@ class QuietErrors {
 };
 
 // Throws RunError "<file>: <object>: <what> (<innermost HDF5 message>)".
-[[noreturn]] void fail(const std::string& file, const std::string& object,
-                       const std::string& what);
+[[noreturn]] void fail(const std::string& file, const std::string& object, const std::string& what);
 
 // The memory type HDF5 uses for a C++ element type.
 template <class T>
@@ -113,6 +112,9 @@ class Dataset {
                             const std::vector<hsize_t>& shape, const T* data) {
         write_array_raw(parent, name, shape, data, native_type<T>());
     }
+    // A single string (no size limit, unlike an attribute's).
+    static void write_text(const Group& parent, const std::string& name, const std::string& value);
+    static std::string read_text(const Group& parent, const std::string& name);
     static Dataset open(const Group& parent, const std::string& name);
 
     hsize_t rows() const { return shape_.empty() ? 0 : shape_[0]; }

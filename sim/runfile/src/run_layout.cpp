@@ -12,9 +12,9 @@ namespace {
 
 // The file's own names for the event types, in EventType order. They are part of the
 // documented format, so they stay fixed even if the engine renames its types.
-constexpr auto kEventNames = std::to_array<const char*>(
-    {"pair", "side_wall", "ceiling", "floor", "divider_face", "hole_edge", "hole_corner",
-     "cell_crossing", "rebase"});
+constexpr auto kEventNames =
+    std::to_array<const char*>({"pair", "side_wall", "ceiling", "floor", "divider_face",
+                                "hole_edge", "hole_corner", "cell_crossing", "rebase"});
 static_assert(kEventNames.size() == kEventTypeCount, "one file name per event type");
 
 const char* drive_kind_name(DriveKind kind) {
@@ -65,7 +65,8 @@ void write_parameters(const h5::Group& group, const Scene& scene) {
         {"engine.cell_size", scene.engine.cell_size},
         {"engine.rebase_interval", scene.engine.rebase_interval},
     };
-    for (const auto& [key, value] : numbers) group.set_number(key, value);
+    for (const auto& [key, value] : numbers)
+        group.set_number(key, value);
     group.set_number<std::int64_t>("small.count", system.species[kSmall].count);
     group.set_number<std::int64_t>("large.count", system.species[kLarge].count);
     group.set_number<std::uint64_t>("initial.seed", scene.initial.seed);
@@ -115,8 +116,8 @@ h5::Group open_run_file(const std::string& path, bool writable) {
     const auto version = root.number<std::int64_t>("format_version");
     if (version > kFormatVersion)
         throw InputError(path + ": run file format version " + std::to_string(version) +
-                         " is newer than this granclock reads (" +
-                         std::to_string(kFormatVersion) + ")");
+                         " is newer than this granclock reads (" + std::to_string(kFormatVersion) +
+                         ")");
     return root;
 }
 
@@ -131,7 +132,7 @@ void write_header(const h5::Group& root, const RunHeader& header) {
     root.set_text("program_version", header.program_version);
     root.set_text("scene_source", header.scene_source);
     root.set_text("scene_name", header.scene.name);
-    root.set_text("scene_text", header.scene_text);
+    h5::Dataset::write_text(root, "scene_text", header.scene_text);
     write_parameters(root.create_group("parameters"), header.scene);
     write_particles(root.create_group("particles"), header);
 }
@@ -140,12 +141,12 @@ RunHeader read_header(const h5::Group& root) {
     RunHeader header;
     header.program_version = root.text("program_version");
     header.scene_source = root.text("scene_source");
-    header.scene_text = root.text("scene_text");
+    header.scene_text = h5::Dataset::read_text(root, "scene_text");
     // No finish(): the scene may also hold keys that only the renderer reads.
     SceneReader reader(header.scene_text, root.file());
     header.scene = read_scene(reader);
-    header.species = h5::Dataset::open(root.open_group("particles"), "species")
-                         .read_all<std::uint8_t>();
+    header.species =
+        h5::Dataset::open(root.open_group("particles"), "species").read_all<std::uint8_t>();
     return header;
 }
 
@@ -187,20 +188,23 @@ Series Series::create(const h5::Group& root, const Spec& spec) {
 Series Series::open(const h5::Group& root, const Spec& spec) {
     const h5::Group group = root.open_group(spec.group);
     std::vector<h5::Dataset> columns;
-    for (const Column& c : spec.columns) columns.push_back(h5::Dataset::open(group, c.name));
+    for (const Column& c : spec.columns)
+        columns.push_back(h5::Dataset::open(group, c.name));
     return Series(std::move(columns));
 }
 
 hsize_t Series::samples() const {
     hsize_t least = columns_.front().rows();
-    for (const h5::Dataset& c : columns_) least = std::min(least, c.rows());
+    for (const h5::Dataset& c : columns_)
+        least = std::min(least, c.rows());
     return least;
 }
 
 void Series::truncate_after(double time) {
     const std::vector<double> times = columns_.front().read<double>(0, samples());
     const auto kept = std::upper_bound(times.begin(), times.end(), time) - times.begin();
-    for (h5::Dataset& c : columns_) c.truncate(static_cast<hsize_t>(kept));
+    for (h5::Dataset& c : columns_)
+        c.truncate(static_cast<hsize_t>(kept));
 }
 
 // ---- Checkpoint and statistics -------------------------------------------------------
@@ -217,15 +221,14 @@ void write_checkpoint(const h5::Group& root, const EngineState& state) {
     const hsize_t n = state.species.size();
     if (state.position.size() != 3 * n || state.velocity.size() != 3 * n ||
         state.since_last_collision.size() != n)
-        root.fail("/checkpoint", "the state's arrays do not match its " + std::to_string(n) +
-                                     " spheres");
+        root.fail("/checkpoint",
+                  "the state's arrays do not match its " + std::to_string(n) + " spheres");
     const h5::Group group = root.open_or_create_group("checkpoint");
     // Same shapes every time: the datasets are rewritten in place and the file keeps its size.
     h5::Dataset::write_array(group, "species", {n}, state.species.data());
     h5::Dataset::write_array(group, "position", {n, 3}, state.position.data());
     h5::Dataset::write_array(group, "velocity", {n, 3}, state.velocity.data());
-    h5::Dataset::write_array(group, "since_last_collision", {n},
-                             state.since_last_collision.data());
+    h5::Dataset::write_array(group, "since_last_collision", {n}, state.since_last_collision.data());
     write_event_counts(group.open_or_create_group("events"), state.stats);
     group.set_text("rng_state", state.rng_state);
     // Written last: a first checkpoint killed half way is not taken for one.

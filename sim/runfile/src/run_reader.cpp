@@ -43,7 +43,9 @@ RunReader::RunReader(RunReader&&) noexcept = default;
 RunReader& RunReader::operator=(RunReader&&) noexcept = default;
 RunReader::~RunReader() = default;
 
-const RunHeader& RunReader::header() const { return impl_->header; }
+const RunHeader& RunReader::header() const {
+    return impl_->header;
+}
 
 std::vector<Counts> RunReader::counts() const {
     h5::QuietErrors quiet;
@@ -69,11 +71,14 @@ std::vector<Energy> RunReader::energies() const {
     const auto kinetic = series.column(runfile::kEnergyKinetic).read<double>(0, n);
     const auto potential = series.column(runfile::kEnergyPotential).read<double>(0, n);
     std::vector<Energy> energies(n);
-    for (std::size_t i = 0; i < n; ++i) energies[i] = {time[i], kinetic[i], potential[i]};
+    for (std::size_t i = 0; i < n; ++i)
+        energies[i] = {time[i], kinetic[i], potential[i]};
     return energies;
 }
 
-std::size_t RunReader::frame_count() const { return impl_->frames.samples(); }
+std::size_t RunReader::frame_count() const {
+    return impl_->frames.samples();
+}
 
 std::vector<double> RunReader::frame_times() const {
     h5::QuietErrors quiet;

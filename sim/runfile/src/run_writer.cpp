@@ -134,8 +134,8 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
         Series energy = Series::create(root, Series::energy_spec());
         Series frames = Series::create(root, Series::frames_spec(impl->particles()));
         root.flush_file();
-        impl->file.emplace(
-            Impl::OpenFile{std::move(root), std::move(counts), std::move(energy), std::move(frames)});
+        impl->file.emplace(Impl::OpenFile{std::move(root), std::move(counts), std::move(energy),
+                                          std::move(frames)});
     } catch (...) {
         // Nothing worth keeping was written yet.
         std::error_code ignored;
@@ -171,7 +171,8 @@ RunWriter RunWriter::resume(const std::string& path) {
     Series counts = Series::open(root, Series::counts_spec());
     Series energy = Series::open(root, Series::energy_spec());
     Series frames = Series::open(root, Series::frames_spec(impl->particles()));
-    for (Series* series : {&counts, &energy, &frames}) series->truncate_after(resumed_at);
+    for (Series* series : {&counts, &energy, &frames})
+        series->truncate_after(resumed_at);
     root.flush_file();
     impl->file.emplace(
         Impl::OpenFile{std::move(root), std::move(counts), std::move(energy), std::move(frames)});
@@ -238,7 +239,11 @@ void RunWriter::finish() {
                        error.message() + ")");
 }
 
-const RunHeader& RunWriter::header() const { return impl_->header; }
-const std::string& RunWriter::final_path() const { return impl_->final_path; }
+const RunHeader& RunWriter::header() const {
+    return impl_->header;
+}
+const std::string& RunWriter::final_path() const {
+    return impl_->final_path;
+}
 
 } // namespace granclock
