@@ -12,22 +12,25 @@ namespace granclock::flux {
 
 std::string to_string(Regime s) {
     switch (s) {
-    case Regime::HOM: return "HOM";
-    case Regime::ASC: return "ASC";
-    case Regime::OSC: return "OSC";
+    case Regime::HOM:
+        return "HOM";
+    case Regime::ASC:
+        return "ASC";
+    case Regime::OSC:
+        return "OSC";
     }
     return "?";
 }
 
 namespace {
 
-constexpr double kSettled = 1e-7;      // spread of n below which a trajectory is at rest
-constexpr double kSteadyCycle = 2e-3;  // |amplitude ratio - 1| of a steady limit cycle
-constexpr double kSymmetric = 1e-4;    // distance from O of a "symmetric" end state
+constexpr double kSettled = 1e-7;     // spread of n below which a trajectory is at rest
+constexpr double kSteadyCycle = 2e-3; // |amplitude ratio - 1| of a steady limit cycle
+constexpr double kSymmetric = 1e-4;   // distance from O of a "symmetric" end state
 
 Regime regime_of_rest(const State& n) {
     return std::abs(n[0] - 0.5) < kSymmetric && std::abs(n[1] - 0.5) < kSymmetric ? Regime::HOM
-                                                                                   : Regime::ASC;
+                                                                                  : Regime::ASC;
 }
 
 // Times at which n_{1l} crosses `level` upwards (linear interpolation), from sample `from`.
@@ -36,7 +39,8 @@ std::vector<double> upward_crossings(const Trajectory& t, std::size_t from, doub
     for (std::size_t k = from + 1; k < t.n.size(); ++k) {
         const double a = t.n[k - 1][0] - level;
         const double b = t.n[k][0] - level;
-        if (a < 0 && b >= 0) times.push_back(t.time[k - 1] + (t.time[k] - t.time[k - 1]) * a / (a - b));
+        if (a < 0 && b >= 0)
+            times.push_back(t.time[k - 1] + (t.time[k] - t.time[k - 1]) * a / (a - b));
     }
     return times;
 }
@@ -138,7 +142,8 @@ AttractorRun find_attractor(const FluxModel& model, State start, const Attractor
     double elapsed = 0;
     while (true) {
         Trajectory piece = integrate(model, from, io);
-        for (double& time : piece.time) time += elapsed;
+        for (double& time : piece.time)
+            time += elapsed;
         run.attractor = classify_attractor(model, piece);
         elapsed = piece.time.back();
         from = piece.n.back();
@@ -196,8 +201,8 @@ std::optional<double> locate_symmetric_bifurcation(const System& system, bool ho
     auto close_enough = [rel_tol](double a, double b) {
         return std::abs(b - a) <= rel_tol * std::min(std::abs(a), std::abs(b));
     };
-    const auto [a, b] = boost::math::tools::bisect(f, std::min(D0, D1), std::max(D0, D1),
-                                                   close_enough);
+    const auto [a, b] =
+        boost::math::tools::bisect(f, std::min(D0, D1), std::max(D0, D1), close_enough);
     const double D = 0.5 * (a + b);
     // A Hopf point needs complex eigenvalues there: det > 0 as the trace crosses zero.
     if (hopf && determinant_at_O(system, D) <= 0) return std::nullopt;
@@ -206,8 +211,7 @@ std::optional<double> locate_symmetric_bifurcation(const System& system, bool ho
 
 Scan scan(const System& system, ScanVariable variable, double from, double to, double step,
           State start, const AttractorOptions& o) {
-    if (!(step > 0) || !(to >= from))
-        throw InputError("--scan: needs FROM <= TO and STEP > 0");
+    if (!(step > 0) || !(to >= from)) throw InputError("--scan: needs FROM <= TO and STEP > 0");
     const long count = static_cast<long>(std::floor((to - from) / step + 1e-9)) + 1;
     if (count > 100000) throw InputError("--scan: more than 100000 values; use a larger STEP");
     Scan s;

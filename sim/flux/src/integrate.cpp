@@ -16,9 +16,12 @@ namespace odeint = boost::numeric::odeint;
 
 std::string to_string(Method m) {
     switch (m) {
-    case Method::Auto: return "auto";
-    case Method::Explicit: return "explicit";
-    case Method::Stiff: return "stiff";
+    case Method::Auto:
+        return "auto";
+    case Method::Explicit:
+        return "explicit";
+    case Method::Stiff:
+        return "stiff";
     }
     return "?";
 }
@@ -53,7 +56,8 @@ Method choose_method(const FluxModel& model, const State& start) {
     // An explicit method's step is bounded by the fastest mode, the dynamics by the
     // slowest one; beyond this ratio the implicit method wins (bench/flux measures it).
     constexpr double stiff_ratio = 1e3;
-    const double ratio = std::max(stiffness_ratio(model, start), stiffness_ratio(model, {0.5, 0.5}));
+    const double ratio =
+        std::max(stiffness_ratio(model, start), stiffness_ratio(model, {0.5, 0.5}));
     return ratio > stiff_ratio ? Method::Stiff : Method::Explicit;
 }
 

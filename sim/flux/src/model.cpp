@@ -9,7 +9,9 @@
 namespace granclock::flux {
 namespace {
 
-double dissipation_factor(double e) { return 1.0 - e * e; }
+double dissipation_factor(double e) {
+    return 1.0 - e * e;
+}
 
 void require_positive(double value, const std::string& what, const std::string& hint) {
     if (!(value > 0) || !std::isfinite(value))
@@ -41,12 +43,14 @@ Parameters parameters_of(const System& system, std::optional<double> D, std::opt
             throw InputError(std::string(i == kSmall ? "small" : "large") +
                              ".count = " + std::to_string(p.species[i].count) +
                              ": the flux model needs spheres of both species (count >= 1)");
-    require_positive(p.hole_bottom, "container hole bottom h", " (the hole must not touch the floor)");
+    require_positive(p.hole_bottom, "container hole bottom h",
+                     " (the hole must not touch the floor)");
     if (D) {
         require_positive(*D, "--D", " (D = 16 pi g h (1-e^2)^2 / v_b^2)");
         p.D = *D;
         const double q = dissipation_factor(p.restitution);
-        p.floor_speed = std::sqrt(16.0 * std::numbers::pi * p.gravity * p.hole_bottom * q * q / p.D);
+        p.floor_speed =
+            std::sqrt(16.0 * std::numbers::pi * p.gravity * p.hole_bottom * q * q / p.D);
     } else {
         const double Vb = vb ? *vb : system.drive.vb;
         require_positive(Vb, vb ? "--vb" : "drive.vb", " (the model needs a shaken floor)");
@@ -58,17 +62,25 @@ Parameters parameters_of(const System& system, std::optional<double> D, std::opt
 
 std::string to_string(Stability s) {
     switch (s) {
-    case Stability::StableNode: return "stable node";
-    case Stability::StableFocus: return "stable focus";
-    case Stability::UnstableNode: return "unstable node";
-    case Stability::UnstableFocus: return "unstable focus";
-    case Stability::Saddle: return "saddle";
-    case Stability::Center: return "center";
+    case Stability::StableNode:
+        return "stable node";
+    case Stability::StableFocus:
+        return "stable focus";
+    case Stability::UnstableNode:
+        return "unstable node";
+    case Stability::UnstableFocus:
+        return "unstable focus";
+    case Stability::Saddle:
+        return "saddle";
+    case Stability::Center:
+        return "center";
     }
     return "?";
 }
 
-bool is_stable(Stability s) { return s == Stability::StableNode || s == Stability::StableFocus; }
+bool is_stable(Stability s) {
+    return s == Stability::StableNode || s == Stability::StableFocus;
+}
 
 bool FixedPoint::symmetric() const {
     return std::abs(n[0] - 0.5) < 1e-9 && std::abs(n[1] - 0.5) < 1e-9;
@@ -92,11 +104,11 @@ namespace {
 // composition x_k = N_k / n so that nothing overflows as the compartment empties
 // (mu grows like 1/n^2 there while F_i vanishes like n^2).
 struct Compartment {
-    double n = 0;           // N1 + N2
+    double n = 0;              // N1 + N2
     std::array<double, 2> x{}; // composition
-    double mean_mass = 0;   // sum x_k m_k     (M / n)
-    double mean_pair = 0;   // sum x_k x_l c_kl (S / n^2)
-    double inverse_mu = 0;  // u = 1 / mu
+    double mean_mass = 0;      // sum x_k m_k     (M / n)
+    double mean_pair = 0;      // sum x_k x_l c_kl (S / n^2)
+    double inverse_mu = 0;     // u = 1 / mu
 };
 
 Compartment compartment(const Parameters& p, const Matrix& c, double N1, double N2) {
@@ -106,7 +118,8 @@ Compartment compartment(const Parameters& p, const Matrix& c, double N1, double 
     s.x = {N1 / s.n, N2 / s.n};
     for (int k = 0; k < 2; ++k) {
         s.mean_mass += s.x[k] * p.species[k].mass;
-        for (int l = 0; l < 2; ++l) s.mean_pair += s.x[k] * s.x[l] * c[k][l];
+        for (int l = 0; l < 2; ++l)
+            s.mean_pair += s.x[k] * s.x[l] * c[k][l];
     }
     const double ratio = s.n * s.mean_pair / s.mean_mass; // S / M
     s.inverse_mu = ratio * ratio / (8.0 * p.omega * p.omega);
@@ -149,7 +162,8 @@ std::array<double, 2> FluxModel::outflow_gradient(int i, double N1, double N2) c
     std::array<double, 2> g{};
     for (int j = 0; j < 2; ++j) {
         double pair_j = 0; // (dS/dN_j) / S * n
-        for (int l = 0; l < 2; ++l) pair_j += 2.0 * s.x[l] * pair_factor_[j][l];
+        for (int l = 0; l < 2; ++l)
+            pair_j += 2.0 * s.x[l] * pair_factor_[j][l];
         pair_j /= s.mean_pair;
         const double dlnu_dN = 2.0 * (pair_j - p_.species[j].mass / s.mean_mass) / s.n;
         g[j] = (i == j ? f : 0.0) + s.x[i] * s.n * f * dlnF_dlnu * dlnu_dN;
@@ -230,7 +244,8 @@ std::optional<State> newton(const FluxModel& model, State n, double scale) {
         if (!std::isfinite(length)) return std::nullopt;
         const double limit = 0.1; // never jump across the square
         const double shrink = length > limit ? limit / length : 1.0;
-        for (int i = 0; i < 2; ++i) n[i] = std::clamp(n[i] + shrink * step[i], 0.0, 1.0);
+        for (int i = 0; i < 2; ++i)
+            n[i] = std::clamp(n[i] + shrink * step[i], 0.0, 1.0);
         if (length < 1e-14) break;
     }
     const State f = model.rates(n);
@@ -266,7 +281,8 @@ std::vector<FixedPoint> FluxModel::fixed_points() const {
         }
     std::sort(roots.begin(), roots.end());
     std::vector<FixedPoint> points;
-    for (const State& n : roots) points.push_back(classify(n));
+    for (const State& n : roots)
+        points.push_back(classify(n));
     return points;
 }
 

@@ -21,7 +21,8 @@ void integrate_stiff(const FluxModel& model, const State& start, const Integrati
     auto jac = [&](const Vector& n, Jacobian& J, double, Vector& dfdt) {
         const Matrix m = model.jacobian({n[0], n[1]});
         for (int i = 0; i < 2; ++i)
-            for (int j = 0; j < 2; ++j) J(i, j) = m[i][j];
+            for (int j = 0; j < 2; ++j)
+                J(i, j) = m[i][j];
         dfdt[0] = dfdt[1] = 0; // autonomous
     };
     Vector x(2);

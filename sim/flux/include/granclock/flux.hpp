@@ -113,10 +113,10 @@ std::string to_string(Regime s);
 
 struct Attractor {
     Regime state = Regime::HOM;
-    bool converged = true;     // false: undecided at max_duration, decided by the trend
-    bool damped = false;       // it oscillated on its way to a fixed point
-    State end{};               // last state of the integration
-    double period = 0;         // OSC only
+    bool converged = true;       // false: undecided at max_duration, decided by the trend
+    bool damped = false;         // it oscillated on its way to a fixed point
+    State end{};                 // last state of the integration
+    double period = 0;           // OSC only
     std::array<double, 4> min{}; // n1l, n1r, n2l, n2r over the last cycles (OSC)
     std::array<double, 4> max{};
     double amplitude_ratio = 0; // amplitude of the last cycle over the one before
@@ -126,11 +126,11 @@ struct Attractor {
 struct AttractorOptions {
     IntegrationOptions integration;
     double max_duration = 400000; // integration is extended up to this while undecided
-    double kick = 0.01; // a start on an unstable fixed point is moved by this in n_{1l}
+    double kick = 0.01;           // a start on an unstable fixed point is moved by this in n_{1l}
 };
 
 struct AttractorRun {
-    State start;          // after the kick, if any
+    State start; // after the kick, if any
     bool kicked = false;
     Trajectory trajectory; // the last (longest) integration
     Attractor attractor;

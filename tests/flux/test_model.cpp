@@ -1,0 +1,142 @@
+// The flux function against SPEC's formulas, the Jacobian against finite differences,
+// the fixed points against the model's symmetries, and the input checks.
+#include "granclock/errors.hpp"
+#include "granclock/flux.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+using namespace granclock;
+using namespace granclock::flux;
+
+namespace {
+
+FluxModel paper_model(double D) {
+    return FluxModel(parameters_of(System{}, D));
+}
+
+// SPEC's mu and F_i written out directly, as an independent reference.
+double spec_mu(const Parameters& p, double N1, double N2) {
+    const double N[] = {N1, N2};
+    double S = 0, M = 0;
+    for (int k = 0; k < 2; ++k) {
+        M += N[k] * p.species[k].mass;
+        for (int l = 0; l < 2; ++l) {
+            const double mk = p.species[k].mass, ml = p.species[l].mass;
+            const double r = p.species[k].radius + p.species[l].radius;
+            S += N[k] * N[l] * r * r * std::sqrt(mk * ml / (mk + ml));
+        }
+    }
+    return 8 * p.omega * p.omega * M * M / (S * S);
+}
+
+double spec_outflow(const Parameters& p, int i, double N1, double N2) {
+    const double e = p.restitution, m = p.species[i].mass, mu = spec_mu(p, N1, N2);
+    const double K = p.hole_width * p.floor_speed / (8 * std::sqrt(2.0) * p.omega * (1 - e * e));
+    const double eta = p.hole_height / p.hole_bottom;
+    return K * (i == 0 ? N1 : N2) * std::sqrt(mu / m) * std::exp(-p.D * m / mu) *
+           (1 - std::exp(-eta * p.D * m / mu));
+}
+
+} // namespace
+
+TEST_CASE("mu of one species is m Omega^2 / (N^2 r^4)", "[flux]") {
+    const FluxModel model = paper_model(144);
+    CHECK(model.mu(100, 0) == Approx(1.0 * 2500 * 2500 / (100.0 * 100)).epsilon(1e-12));
+    CHECK(model.mu(0, 30) == Approx(8.0 * 2500 * 2500 / (900.0 * 16)).epsilon(1e-12));
+}
+
+TEST_CASE("mu and F_i of a mixture follow SPEC's formulas", "[flux]") {
+    const FluxModel model = paper_model(144);
+    const Parameters& p = model.parameters();
+    for (auto [N1, N2] : {std::pair{190.0, 10.0}, {10.0, 19.0}, {379.0, 0.5}}) {
+        CHECK(model.mu(N1, N2) == Approx(spec_mu(p, N1, N2)).epsilon(1e-12));
+        for (int i : {0, 1})
+            CHECK(model.outflow(i, N1, N2) == Approx(spec_outflow(p, i, N1, N2)).epsilon(1e-10));
+    }
+}
+
+TEST_CASE("an empty compartment has no outflow, and the flux vanishes continuously", "[flux]") {
+    const FluxModel model = paper_model(144);
+    CHECK(model.outflow(0, 0, 0) == 0);
+    CHECK(model.outflow(1, 0, 0) == 0);
+    CHECK(model.outflow(1, 200, 0) == 0); // no large spheres there
+    // F ~ n^2 as the compartment empties (mu ~ 1/n^2, 1 - exp(-x) ~ x).
+    const double f1 = model.outflow(0, 1e-3, 0), f2 = model.outflow(0, 2e-3, 0);
+    CHECK(f2 / f1 == Approx(4).epsilon(1e-4));
+    CHECK(std::isfinite(model.outflow(0, 1e-300, 1e-300)));
+}
+
+TEST_CASE("the Jacobian matches central differences of the rates", "[flux]") {
+    for (double D : {10.0, 144.0, 1000.0}) {
+        const FluxModel model = paper_model(D);
+        for (State n : {State{0.5, 0.5}, State{0.3, 0.8}, State{0.9, 0.05}, State{0.02, 0.6}}) {
+            const Matrix J = model.jacobian(n);
+            for (int j = 0; j < 2; ++j) {
+                const double h = 1e-6;
+                State a = n, b = n;
+                a[j] += h;
+                b[j] -= h;
+                const State ra = model.rates(a), rb = model.rates(b);
+                for (int i = 0; i < 2; ++i) {
+                    const double fd = (ra[i] - rb[i]) / (2 * h);
+                    CHECK(J[i][j] == Approx(fd).epsilon(1e-5).margin(1e-9 * std::abs(J[0][0])));
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("fixed points: O always, zero residual, closed under n -> 1 - n", "[flux]") {
+    for (double D : {50.0, 138.0, 144.0, 148.0, 192.0, 400.0}) {
+        const FluxModel model = paper_model(D);
+        const auto fps = model.fixed_points();
+        const double scale = std::abs(model.jacobian({0.5, 0.5})[0][0]);
+        int symmetric = 0;
+        for (const FixedPoint& fp : fps) {
+            symmetric += fp.symmetric();
+            const State r = model.rates(fp.n);
+            CHECK(std::hypot(r[0], r[1]) < 1e-9 * scale);
+            bool mirrored = false;
+            for (const FixedPoint& q : fps)
+                mirrored |= std::abs(q.n[0] - (1 - fp.n[0])) < 1e-6 &&
+                            std::abs(q.n[1] - (1 - fp.n[1])) < 1e-6;
+            CHECK(mirrored);
+        }
+        CHECK(symmetric == 1);
+        // Index theory: in the square (flow pointing inwards on its edges) the indices of
+        // the fixed points add up to 1: nodes and foci count +1, saddles -1.
+        int index = 0;
+        for (const FixedPoint& fp : fps)
+            index += fp.stability == Stability::Saddle ? -1 : 1;
+        CHECK(index == 1);
+    }
+}
+
+TEST_CASE("D follows from the drive, and v_b from an imposed D", "[flux]") {
+    System s;
+    s.drive.vb = 0.72;
+    const Parameters p = parameters_of(s);
+    const double q = 1 - 0.9 * 0.9;
+    CHECK(p.D == Approx(16 * std::numbers::pi * 35 * q * q / (1.44 * 1.44)).epsilon(1e-12));
+    const Parameters d = parameters_of(s, 144.0);
+    CHECK(drive_D(1, 35, 0.9, d.floor_speed) == Approx(144).epsilon(1e-12));
+    const Parameters v = parameters_of(s, {}, 0.5);
+    CHECK(v.floor_speed == Approx(1.0));
+}
+
+TEST_CASE("bad input gets a clear error", "[flux]") {
+    System s;
+    s.restitution.particle = 1.0;
+    CHECK_THROWS_AS(parameters_of(s), InputError);
+    s = System{};
+    s.species[kLarge].count = 0;
+    CHECK_THROWS_AS(parameters_of(s), InputError);
+    s = System{};
+    CHECK_THROWS_AS(parameters_of(s, -3.0), InputError);
+    CHECK_THROWS_AS(parameters_of(s, 0.0), InputError);
+    CHECK_THROWS_AS(parameters_of(s, {}, -1.0), InputError);
+    CHECK_THROWS_WITH(parameters_of(s, -3.0), Catch::Contains("--D"));
+}
