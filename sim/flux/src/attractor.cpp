@@ -56,14 +56,21 @@ double swing(const Trajectory& t, double from, double to) {
     return hi - lo;
 }
 
-// Whether n_{1l} went round its end value (several crossings with visible swing).
+// Whether n_{1l} went round its end value: several crossings, each after a visible
+// excursion (round-off jitter at rest does not count).
 bool oscillated_on_the_way(const Trajectory& t) {
+    constexpr double visible = 1e-5;
     const double end = t.n.back()[0];
     int crossings = 0;
-    for (std::size_t k = 1; k < t.n.size(); ++k)
-        if ((t.n[k - 1][0] - end) * (t.n[k][0] - end) < 0 && std::abs(t.n[k][0] - end) < 0.5)
+    double excursion = 0;
+    for (std::size_t k = 1; k < t.n.size(); ++k) {
+        excursion = std::max(excursion, std::abs(t.n[k][0] - end));
+        if ((t.n[k - 1][0] - end) * (t.n[k][0] - end) < 0 && excursion > visible) {
             ++crossings;
-    return crossings >= 4 && swing(t, t.time.front(), t.time.back()) > 1e-4;
+            excursion = 0;
+        }
+    }
+    return crossings >= 3;
 }
 
 void fill_range(const Trajectory& t, double from, Attractor& a) {
