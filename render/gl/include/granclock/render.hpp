@@ -1,0 +1,98 @@
+// The off-screen renderer of frames (OSMesa, llvmpipe): spheres as ray-cast impostors,
+// the container's edges, the translucent divider with its hole and the floor. No
+// display and no GL context until something is drawn. docs/rendering.md has the guide.
+#pragma once
+
+#include "granclock/camera.hpp"
+#include "granclock/image.hpp"
+#include "granclock/system.hpp"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace granclock::render {
+
+struct Rgb {
+    float r = 0, g = 0, b = 0;
+    bool operator==(const Rgb&) const = default;
+};
+
+// "#rrggbb" (or "rrggbb") to a colour; throws std::invalid_argument otherwise.
+Rgb parse_colour(const std::string& text);
+// The colour scale used for speed and height: dark blue (0) through teal and green to
+// yellow (1), after matplotlib's viridis; t is clamped to [0, 1].
+Rgb colour_map(double t);
+
+enum class ColourBy { Species, Speed, Height };
+
+struct Colours {
+    Rgb background{0.94f, 0.95f, 0.97f};
+    Rgb small{0.04f, 0.04f, 0.04f}; // Fig. 1: small beads black
+    Rgb large{0.96f, 0.96f, 0.96f}; // and large beads white
+    Rgb edges{0.10f, 0.12f, 0.16f};
+    Rgb wall{0.45f, 0.60f, 0.85f};
+    double wall_opacity = 0.22;
+    Rgb floor{0.62f, 0.64f, 0.68f};
+    ColourBy by = ColourBy::Species;
+    // Values mapped to the ends of colour_map for speed or height; equal ends: the
+    // frame's own range (fine for stills; movies should fix it to avoid flicker).
+    std::array<double, 2> range{0.0, 0.0};
+};
+
+struct RenderOptions {
+    int width = 1280;
+    int height = 720;
+    int samples = 4; // multisample anti-aliasing, shaded per sample: 1 (off), 2 or 4
+    Camera camera;
+    Colours colours;
+    double edge_width = 0.0; // container edges in pixels; 0: height / 500, at least 1.5
+};
+
+// One frame as the renderer sees it; the spans are only read during draw().
+struct FrameView {
+    const Container* container = nullptr;
+    std::span<const float> positions;          // 3 per sphere: x y z
+    std::span<const std::uint8_t> species;     // per sphere: kSmall or kLarge
+    std::array<double, 2> radius{1.0, 2.0};    // per species
+    double floor_height = 0.0;
+    std::span<const float> speeds;             // per sphere; needed only for ColourBy::Speed
+};
+
+// Owns one OSMesa context and its GL objects, created on the first draw and reused for
+// every later frame: per frame only the sphere buffer is refilled. Not thread-safe;
+// one Renderer per thread.
+class Renderer {
+  public:
+    Renderer();
+    Renderer(Renderer&&) noexcept;
+    Renderer& operator=(Renderer&&) noexcept;
+    ~Renderer();
+
+    // Draws `frame` into `out` (resized as needed; reuse it across frames to avoid
+    // reallocating). Throws InputError for options the renderer cannot honour (size,
+    // samples) or a malformed frame, RunError when OpenGL fails.
+    void draw(const FrameView& frame, const RenderOptions& options, Image& out);
+    Image draw(const FrameView& frame, const RenderOptions& options);
+
+    bool has_context() const; // false until the first draw
+    std::string gl_renderer() const; // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"; empty before
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Panels side by side with a label under each, e.g. "(b1)".."(b5)" as in Fig. 1(b).
+// Each panel is options.width x options.height; the label band adds height / 8.
+Image draw_strip(Renderer& renderer, std::span<const FrameView> frames,
+                 const RenderOptions& options, const std::vector<std::string>& labels);
+
+// Writes text onto an image (Pango, sans serif), centred at (x, y) in pixels.
+void draw_label(Image& image, const std::string& text, double x, double y, double size_px,
+                Rgb colour);
+
+} // namespace granclock::render

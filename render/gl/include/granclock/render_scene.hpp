@@ -1,0 +1,36 @@
+// What a scene file says about drawing: tables [camera], [colours] and [stills].
+#pragma once
+
+#include "granclock/render.hpp"
+#include "granclock/scene_reader.hpp"
+
+#include <string>
+#include <vector>
+
+namespace granclock::render {
+
+// [camera]: preset ("oblique" | "front"), azimuth, elevation, fov, top, margin,
+//           eye = [x, y, z] and target = [x, y, z] (both or neither: an explicit camera).
+// [colours]: background, small, large, edges, wall, floor ("#rrggbb"), wall_opacity,
+//            by ("species" | "speed" | "height"), range = [low, high].
+// [stills]: width, height, samples (the size of stills; also the defaults of `render`).
+RenderOptions read_render_options(SceneReader& reader);
+
+// Stills a scene asks `granclock run` for: [stills] times = [t1, t2, ...] (simulated
+// times, sorted, each >= 0; empty: none) and folder (default "media").
+struct Stills {
+    std::vector<double> times;
+    std::string folder = "media";
+    RenderOptions options; // from [camera], [colours] and [stills] width, height, samples
+    // <folder>/<scene name>_t<time>.png, e.g. media/fig2a_t1234.5.png
+    std::string path_for(const std::string& scene_name, double time) const;
+};
+Stills read_stills(SceneReader& reader);
+
+// Draws one frame and writes it as PNG (to a temporary name, renamed when complete).
+void write_still(Renderer& renderer, const FrameView& frame, const RenderOptions& options,
+                 const std::string& path);
+// The same with a renderer of its own (an OSMesa context per call: fine for a few stills).
+void write_still(const FrameView& frame, const RenderOptions& options, const std::string& path);
+
+} // namespace granclock::render

@@ -1,0 +1,18 @@
+// PNG files of Images, through libpng: 8-bit RGBA written, any PNG read.
+#pragma once
+
+#include "granclock/image.hpp"
+
+#include <string>
+
+namespace granclock {
+
+// Reads any PNG (grey, palette, RGB, with or without alpha, 8 or 16 bit) as 8-bit RGBA.
+// Throws InputError naming the file when it is missing or not a readable PNG.
+Image read_png(const std::string& path);
+
+// Writes `image` as an 8-bit RGBA PNG: to `path + ".partial"` first, renamed when
+// complete; missing parent folders are made. Throws RunError when it cannot be written.
+void write_png(const Image& image, const std::string& path);
+
+} // namespace granclock
