@@ -3,12 +3,10 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(granclock_runfile src/hdf5_wrap.cpp src/run_layout.cpp src/run_writer.cpp
                               src/run_reader.cpp)
-# Only the engine's plain types are used (EngineState, Counts, Energy, EventStats), so the
-# engine's headers are enough; nothing of its implementation is linked.
-target_include_directories(granclock_runfile
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/sim/engine/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(granclock_runfile PUBLIC granclock_scene granclock_system
+target_include_directories(granclock_runfile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The engine's types (EngineState, Counts, Energy, EventStats) and event_type_name.
+target_link_libraries(granclock_runfile PUBLIC granclock_engine granclock_scene granclock_system
                                         PRIVATE hdf5::hdf5)
 granclock_warnings(granclock_runfile)
 

@@ -3,6 +3,7 @@
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
+#include <hdf5.h>
 
 #include <filesystem>
 #include <random>
@@ -74,4 +75,44 @@ TEST_CASE("replacing the checkpoint keeps the file size bounded", "[runfile]") {
     CHECK(size_after_510 <= size_after_10 + 8192);
     writer.finish();
     check_states_equal(RunReader(path).checkpoint(), state_of(509));
+}
+
+TEST_CASE("event statistics are stored by event name with the wall time", "[runfile]") {
+    const test::ScratchFolder folder;
+    const std::string path = folder.file("run.h5");
+    const EventStats stats = test::make_state(kParticles, 0.0, 7).stats;
+    {
+        RunWriter writer = RunWriter::create(path, test::make_header());
+        writer.write_event_stats(EventStats{}, 1.0);
+        writer.write_event_stats(stats, 12.25); // the last one counts
+        writer.finish();
+    }
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    const hid_t group = H5Gopen2(file, "statistics", H5P_DEFAULT);
+    REQUIRE(group >= 0);
+    const auto read = [&](const std::string& name, hid_t type, void* value) {
+        const hid_t attribute = H5Aopen(group, name.c_str(), H5P_DEFAULT);
+        REQUIRE(attribute >= 0);
+        REQUIRE(H5Aread(attribute, type, value) >= 0);
+        H5Aclose(attribute);
+    };
+    for (int type = 0; type < kEventTypeCount; ++type) {
+        const std::string name(event_type_name(EventType(type)));
+        INFO(name);
+        std::uint64_t count = 0;
+        read(name, H5T_NATIVE_UINT64, &count);
+        CHECK(count == stats.count[type]);
+    }
+    std::uint64_t stale = 0;
+    double wall = 0;
+    read("stale", H5T_NATIVE_UINT64, &stale);
+    read("wall_seconds", H5T_NATIVE_DOUBLE, &wall);
+    CHECK(stale == stats.stale);
+    CHECK(wall == 12.25);
+    H5O_info_t info;
+    H5Oget_info2(group, &info, H5O_INFO_NUM_ATTRS);
+    CHECK(info.num_attrs == hsize_t(kEventTypeCount + 2));
+    H5Gclose(group);
+    H5Fclose(file);
 }

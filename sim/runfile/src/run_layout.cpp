@@ -4,18 +4,15 @@
 #include "granclock/scene_reader.hpp"
 
 #include <algorithm>
-#include <array>
 #include <utility>
 
 namespace granclock::runfile {
 namespace {
 
-// The file's own names for the event types, in EventType order. They are part of the
-// documented format, so they stay fixed even if the engine renames its types.
-constexpr auto kEventNames =
-    std::to_array<const char*>({"pair", "side_wall", "ceiling", "floor", "divider_face",
-                                "hole_edge", "hole_corner", "cell_crossing", "rebase"});
-static_assert(kEventNames.size() == kEventTypeCount, "one file name per event type");
+// Event counts are stored under the engine's names for the event types.
+std::string event_name(int type) {
+    return std::string(event_type_name(EventType(type)));
+}
 
 const char* drive_kind_name(DriveKind kind) {
     switch (kind) {
@@ -89,14 +86,14 @@ void write_particles(const h5::Group& group, const RunHeader& header) {
 
 void write_event_counts(const h5::Group& group, const EventStats& stats) {
     for (int type = 0; type < kEventTypeCount; ++type)
-        group.set_number<std::uint64_t>(kEventNames[type], stats.count[type]);
+        group.set_number<std::uint64_t>(event_name(type), stats.count[type]);
     group.set_number<std::uint64_t>("stale", stats.stale);
 }
 
 EventStats read_event_counts(const h5::Group& group) {
     EventStats stats;
     for (int type = 0; type < kEventTypeCount; ++type)
-        stats.count[type] = group.number<std::uint64_t>(kEventNames[type]);
+        stats.count[type] = group.number<std::uint64_t>(event_name(type));
     stats.stale = group.number<std::uint64_t>("stale");
     return stats;
 }
