@@ -140,13 +140,19 @@ using Drawing = std::function<void(cairo_t*, plot::TextPainter&, const plot::Sty
 
 constexpr double kPngDpi = 300;
 
+// PNG pages are drawn in pixels at 300 dpi rather than through a scaled context:
+// Pango sizes sub- and superscripts wrongly under a scaling transform.
+double units_per_point(const std::string& kind) {
+    return kind == ".png" ? kPngDpi / 72 : 1.0;
+}
+
 cairo_surface_t* create_file_surface(const std::string& kind, const std::string& temp,
                                      FigureSize size) {
     if (kind == ".pdf")
         return cairo_pdf_surface_create(temp.c_str(), size.width_pt, size.height_pt);
     if (kind == ".svg")
         return cairo_svg_surface_create(temp.c_str(), size.width_pt, size.height_pt);
-    const double scale = kPngDpi / 72;
+    const double scale = units_per_point(kind);
     return cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(size.width_pt * scale + 0.5),
                                       int(size.height_pt * scale + 0.5));
 }
@@ -161,11 +167,12 @@ void save_figure(const std::string& path, FigureSize size, const Drawing& drawin
     const std::string temp = path + ".part";
     cairo_surface_t* surface = create_file_surface(kind, temp, size);
     cairo_t* cr = cairo_create(surface);
-    if (kind == ".png") cairo_scale(cr, kPngDpi / 72, kPngDpi / 72);
-    const Rect page{0, 0, size.width_pt, size.height_pt};
+    const double scale = units_per_point(kind);
+    const Rect page{0, 0, size.width_pt * scale, size.height_pt * scale};
     plot::fill_white(cr, page);
     {
-        const plot::Style style = plot::Style::for_print();
+        const plot::Style print = plot::Style::for_print();
+        const plot::Style style{print.font_size * scale, print.line_width * scale};
         plot::TextPainter text(cr, style.font_size);
         drawing(cr, text, style, page);
     }

@@ -10,6 +10,7 @@ extern "C" {
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 
 namespace granclock {
@@ -49,7 +50,7 @@ void set_codec_options(AVCodecContext* context, const EncoderSettings& s) {
         set_option(context, "cpu-used", preset);
         set_option(context, "row-mt", "1");
     } else if (s.codec == "ffv1") {
-        set_option(context, "level", "3");
+        context->level = 3; // FFV1 version 3: slices, so that it runs on several threads
         set_option(context, "slicecrc", "1");
     }
 }
@@ -130,6 +131,9 @@ void MovieWriter::Impl::open_encoder(const AVOutputFormat* container) {
 }
 
 void MovieWriter::Impl::open() {
+    // FFmpeg's own chatter (encoder statistics) stays out of granclock's output.
+    static std::once_flag quiet;
+    std::call_once(quiet, [] { av_log_set_level(AV_LOG_ERROR); });
     if (auto problem = check_encoder_settings(settings, path))
         throw InputError(path + ": " + problem->field + ": " + problem->message);
     temp = path + ".part";
