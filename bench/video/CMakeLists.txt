@@ -1,1 +1,6 @@
-# Benchmark of granclock_video lands here.
+# End-to-end movie speed and the CPU time of each stage (1920x1080, x264 veryfast).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_executable(bench_movie bench_movie.cpp)
+target_link_libraries(bench_movie PRIVATE granclock_video PkgConfig::BENCH_CAIRO)
+granclock_warnings(bench_movie)

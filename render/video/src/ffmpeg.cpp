@@ -38,8 +38,7 @@ Packet allocate_packet() {
 Scaler make_scaler(int width, int height, AVPixelFormat format, bool to_rgba) {
     const AVPixelFormat from = to_rgba ? format : AV_PIX_FMT_RGBA;
     const AVPixelFormat to = to_rgba ? AV_PIX_FMT_RGBA : format;
-    Scaler scaler(sws_getContext(width, height, from, width, height, to,
-                                 SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP, nullptr,
+    Scaler scaler(sws_getContext(width, height, from, width, height, to, SWS_BILINEAR, nullptr,
                                  nullptr, nullptr));
     if (!scaler)
         throw RunError(std::string("no colour conversion from ") + av_get_pix_fmt_name(from) +
