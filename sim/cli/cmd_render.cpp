@@ -1,10 +1,282 @@
-// Placeholder: the render and check-frame subcommands land with the renderer.
+// granclock render / check-frame: frames of a run file drawn off-screen (OSMesa).
 #include "commands.hpp"
 
+#include "granclock/errors.hpp"
+#include "granclock/frame_check.hpp"
+#include "granclock/period.hpp"
+#include "granclock/png.hpp"
+#include "granclock/render_scene.hpp"
+#include "granclock/runfile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
 namespace granclock::cli {
+namespace {
+
+// What both subcommands share: the run, how to draw it, and the flags that override
+// the run's own [camera], [colours] and [stills] keys.
+struct DrawArgs {
+    std::string run_file;
+    std::string size;
+    int samples = 0;
+    std::string camera;
+    std::string colour_by;
+    std::vector<std::string> sets;
+};
+
+struct RenderArgs : DrawArgs {
+    std::string still;
+    int strip = 0;
+    double from = 0, to = 0;
+    bool has_from = false, has_to = false;
+    std::string out;
+};
+
+struct CheckArgs : DrawArgs {
+    long frame = 0;
+    std::string reference;
+    int tolerance = render::Tolerance{}.max_difference;
+    double min_psnr = render::Tolerance{}.min_psnr;
+    std::string difference;
+};
+
+void add_draw_options(CLI::App* sub, DrawArgs& args) {
+    sub->add_option("run", args.run_file, "run file (.h5) with frames")->required();
+    sub->add_option("--size", args.size, "picture size WIDTHxHEIGHT (default: [stills] keys)");
+    sub->add_option("--samples", args.samples, "anti-aliasing samples per pixel: 1, 2 or 4");
+    sub->add_option("--camera", args.camera, "camera preset")
+        ->check(CLI::IsMember({"oblique", "front"}));
+    sub->add_option("--colour-by", args.colour_by, "sphere colours")
+        ->check(CLI::IsMember({"species", "speed", "height"}));
+    sub->add_option("--set", args.sets, "override a scene key, e.g. colours.small=\"#202020\"");
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1)
+        throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, e.g. 1920x1080");
+    return {w, h};
+}
+
+// The run's own render keys with --set applied, then the flags on top.
+render::RenderOptions options_for(const RunReader& run, const DrawArgs& args) {
+    std::vector<std::string> overrides = args.sets;
+    if (!args.camera.empty()) overrides.push_back("camera.preset=" + args.camera);
+    if (!args.colour_by.empty()) overrides.push_back("colours.by=" + args.colour_by);
+    SceneReader reader(run.header().scene_text, args.run_file + " (scene)", overrides);
+    render::RenderOptions options = render::read_render_options(reader);
+    if (!args.size.empty()) std::tie(options.width, options.height) = parse_size(args.size);
+    if (args.samples != 0) options.samples = args.samples;
+    return options;
+}
+
+std::size_t nearest_frame(const std::vector<double>& times, double t) {
+    const auto it = std::lower_bound(times.begin(), times.end(), t);
+    if (it == times.end()) return times.size() - 1;
+    if (it != times.begin() && t - *(it - 1) < *it - t) return std::size_t(it - times.begin()) - 1;
+    return std::size_t(it - times.begin());
+}
+
+// A frame of the run with what the renderer needs beside it.
+class RunFrames {
+  public:
+    explicit RunFrames(const std::string& path) : run_(path), path_(path) {
+        times_ = run_.frame_times();
+        if (times_.empty())
+            throw InputError(path + ": the run has no frames (set output.frame_interval)");
+    }
+    const RunReader& run() const { return run_; }
+    void estimate_speeds(const render::RenderOptions& options) {
+        by_speed_ = options.colours.by == render::ColourBy::Speed;
+    }
+    const std::vector<double>& times() const { return times_; }
+
+    std::size_t index(long k) const {
+        if (k < 0 || static_cast<std::size_t>(k) >= times_.size())
+            throw InputError("frame " + std::to_string(k) + " of " + path_ + ": the run has " +
+                             std::to_string(times_.size()) + " frames (0.." +
+                             std::to_string(times_.size() - 1) + ")");
+        return static_cast<std::size_t>(k);
+    }
+
+    // Frame k, kept alive with its speeds until the next call for the same slot.
+    render::FrameView view(std::size_t k, std::size_t slot = 0) {
+        if (slots_.size() <= slot) slots_.resize(slot + 1);
+        Slot& s = slots_[slot];
+        s.data = run_.frame(k);
+        if (by_speed_) s.speeds = speeds(k, s.data);
+        render::FrameView v;
+        v.container = &run_.header().scene.system.container;
+        v.positions = s.data.positions;
+        v.species = run_.header().species;
+        const auto& species = run_.header().scene.system.species;
+        v.radius = {species[kSmall].radius, species[kLarge].radius};
+        v.floor_height = s.data.floor_height;
+        v.speeds = s.speeds;
+        return v;
+    }
+
+  private:
+    struct Slot {
+        FrameData data;
+        std::vector<float> speeds;
+    };
+    // Frames hold no velocities: speed is estimated from the displacement between the
+    // neighbouring frames (meaningful when frames are close compared to free flights).
+    std::vector<float> speeds(std::size_t k, const FrameData& here) const {
+        const std::size_t a = k > 0 ? k - 1 : k, b = k + 1 < times_.size() ? k + 1 : k;
+        if (a == b) return std::vector<float>(here.positions.size() / 3, 0.0f);
+        const FrameData before = a == k ? here : run_.frame(a);
+        const FrameData after = b == k ? here : run_.frame(b);
+        const double dt = after.time - before.time;
+        std::vector<float> out(here.positions.size() / 3);
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            double sq = 0;
+            for (int c = 0; c < 3; ++c) {
+                const double d = after.positions[3 * i + c] - before.positions[3 * i + c];
+                sq += d * d;
+            }
+            out[i] = static_cast<float>(std::sqrt(sq) / dt);
+        }
+        return out;
+    }
+
+    RunReader run_;
+    std::string path_;
+    bool by_speed_ = false;
+    std::vector<double> times_;
+    std::vector<Slot> slots_;
+};
+
+// "--still t=1234.5" (the frame nearest that time) or "--still 17" (frame index).
+std::size_t still_frame(const RunFrames& frames, const std::string& still) {
+    try {
+        std::size_t used = 0;
+        if (still.rfind("t=", 0) == 0) {
+            const double t = std::stod(still.substr(2), &used);
+            if (used + 2 == still.size()) return nearest_frame(frames.times(), t);
+        } else {
+            const long k = std::stol(still, &used);
+            if (used == still.size()) return frames.index(k);
+        }
+    } catch (const std::logic_error&) {
+    }
+    throw InputError("--still: '" + still + "' is neither t=TIME nor a frame index");
+}
+
+// Times of the strip's snapshots: across [from, to), or across one period of n_1l(t).
+std::vector<double> strip_times(const RunFrames& frames, const RenderArgs& args) {
+    if (args.has_from != args.has_to) throw InputError("--from and --to go together");
+    if (args.has_from) {
+        if (!(args.to > args.from)) throw InputError("--to must be later than --from");
+        std::vector<double> times;
+        for (int k = 0; k < args.strip; ++k)
+            times.push_back(args.from + (args.to - args.from) * k / args.strip);
+        return times;
+    }
+    const auto counts = frames.run().counts();
+    const int n_small = frames.run().header().scene.system.species[kSmall].count;
+    std::vector<double> t, n1l;
+    for (const auto& c : counts) {
+        t.push_back(c.time);
+        n1l.push_back(n_small > 0 ? double(c.left[kSmall]) / n_small : 0.0);
+    }
+    return render::one_period_times(t, n1l, args.strip);
+}
+
+int render_command(const RenderArgs& args) {
+    if (args.still.empty() == (args.strip == 0))
+        throw InputError("render: give one of --still or --strip");
+    RunFrames frames(args.run_file);
+    const render::RenderOptions options = options_for(frames.run(), args);
+    frames.estimate_speeds(options);
+    render::Renderer renderer;
+    if (!args.still.empty()) {
+        const std::size_t k = still_frame(frames, args.still);
+        render::write_still(renderer, frames.view(k), options, args.out);
+        std::printf("wrote %s (frame %zu, t = %g)\n", args.out.c_str(), k, frames.times()[k]);
+        return 0;
+    }
+    if (args.strip < 1 || args.strip > 26) throw InputError("--strip: expected 1..26 panels");
+    std::vector<render::FrameView> views;
+    std::vector<std::string> labels;
+    for (double t : strip_times(frames, args)) {
+        const std::size_t k = nearest_frame(frames.times(), t);
+        views.push_back(frames.view(k, views.size()));
+        labels.push_back("(b" + std::to_string(views.size()) + ")");
+        std::printf("%s frame %zu, t = %g\n", labels.back().c_str(), k, frames.times()[k]);
+    }
+    write_png(render::draw_strip(renderer, views, options, labels), args.out);
+    std::printf("wrote %s\n", args.out.c_str());
+    return 0;
+}
+
+int check_frame_command(const CheckArgs& args) {
+    const Image reference = read_png(args.reference);
+    RunFrames frames(args.run_file);
+    render::RenderOptions options = options_for(frames.run(), args);
+    frames.estimate_speeds(options);
+    if (args.size.empty()) { // a --size that differs from the reference is an error below
+        options.width = reference.width;
+        options.height = reference.height;
+    }
+    render::Renderer renderer;
+    const Image image = renderer.draw(frames.view(frames.index(args.frame)), options);
+    render::Tolerance tolerance;
+    tolerance.max_difference = args.tolerance;
+    tolerance.min_psnr = args.min_psnr;
+    std::string difference = args.difference;
+    if (difference.empty()) {
+        const auto dot = args.reference.rfind(".png");
+        difference = args.reference.substr(0, dot) + ".diff.png";
+    }
+    const auto result = render::check_frame(image, args.reference, tolerance, difference);
+    std::printf("check-frame: %s: %s\n", result.passed ? "passed" : "FAILED",
+                result.summary().c_str());
+    if (result.passed) return 0;
+    std::printf("check-frame: difference image written to %s\n", difference.c_str());
+    return 1;
+}
+
+} // namespace
+
 void register_render(CLI::App& app, Command& chosen) {
-    app.add_subcommand("render", "draw frames of a run (in progress)")->callback([&chosen] {
-        chosen = [] { return 1; };
+    auto render_args = std::make_shared<RenderArgs>();
+    CLI::App* render = app.add_subcommand("render", "draw a still or a strip of a run's frames");
+    add_draw_options(render, *render_args);
+    render->add_option("--still", render_args->still, "one frame: t=TIME (nearest) or an index");
+    render->add_option("--strip", render_args->strip,
+                       "N snapshots across one oscillation period, labelled (b1)..(bN)");
+    render->add_option("--from", render_args->from, "strip: first time (with --to)")
+        ->each([render_args](const std::string&) { render_args->has_from = true; });
+    render->add_option("--to", render_args->to, "strip: the span of the N panels ends here")
+        ->each([render_args](const std::string&) { render_args->has_to = true; });
+    render->add_option("--out", render_args->out, "PNG file to write")->required();
+    render->callback([&chosen, render_args] {
+        chosen = [render_args] { return render_command(*render_args); };
+    });
+
+    auto check_args = std::make_shared<CheckArgs>();
+    CLI::App* check = app.add_subcommand(
+        "check-frame", "render a frame headless and compare it with a reference PNG");
+    add_draw_options(check, *check_args);
+    check->add_option("--frame", check_args->frame, "frame index")->required();
+    check->add_option("--reference", check_args->reference, "reference PNG")->required();
+    check
+        ->add_option("--tolerance", check_args->tolerance,
+                     "largest channel difference (0-255) allowed beyond a 1-pixel shift")
+        ->capture_default_str();
+    check->add_option("--min-psnr", check_args->min_psnr, "also require this PSNR (dB); 0: off")
+        ->capture_default_str();
+    check->add_option("--diff", check_args->difference,
+                      "difference image on failure (default: REFERENCE.diff.png)");
+    check->callback([&chosen, check_args] {
+        chosen = [check_args] { return check_frame_command(*check_args); };
     });
 }
+
 } // namespace granclock::cli

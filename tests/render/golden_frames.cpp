@@ -32,9 +32,11 @@ render::RenderOptions small_picture(const render::Camera& camera) {
 // right floor, one small sphere passing through the hole and one large in mid-air.
 void arrange(GoldenFrame& frame) {
     for (int i = 0; i < 5; ++i)
-        for (int j = 0; j < 3; ++j) frame.add(kSmall, 10.0f + 6.0f * i, 12.0f + 12.0f * j, 1.0f);
+        for (int j = 0; j < 3; ++j)
+            frame.add(kSmall, 10.0f + 6.0f * i, 12.0f + 12.0f * j, 1.0f);
     for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) frame.add(kLarge, 65.0f + 18.0f * i, 15.0f + 20.0f * j, 2.0f);
+        for (int j = 0; j < 2; ++j)
+            frame.add(kLarge, 65.0f + 18.0f * i, 15.0f + 20.0f * j, 2.0f);
     frame.add(kSmall, 50.0f, 25.0f, 50.0f);
     frame.add(kLarge, 12.0f, 38.0f, 28.0f);
 }

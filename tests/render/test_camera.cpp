@@ -58,9 +58,9 @@ TEST_CASE("the presets frame the whole container tightly") {
             const View view = make_view(camera, container, w, h);
             double left = 1e9, right = -1e9, top = 1e9, bottom = -1e9;
             for (int i = 0; i < 8; ++i) {
-                const auto p = project_to_pixel(
-                    view, {(i & 1) ? container.length() : 0.0, (i & 2) ? container.depth : 0.0,
-                           (i & 4) ? container.height : 0.0});
+                const auto p = project_to_pixel(view, {(i & 1) ? container.length() : 0.0,
+                                                       (i & 2) ? container.depth : 0.0,
+                                                       (i & 4) ? container.height : 0.0});
                 left = std::min(left, p[0]);
                 right = std::max(right, p[0]);
                 top = std::min(top, p[1]);

@@ -20,8 +20,8 @@ TEST_CASE("colours parse from #rrggbb") {
 
 TEST_CASE("the colour scale runs from dark violet to bright yellow, brighter all the way") {
     const Rgb low = colour_map(0.0), high = colour_map(1.0);
-    CHECK(low.b > low.g);   // violet
-    CHECK(high.r > 0.9f);   // yellow
+    CHECK(low.b > low.g); // violet
+    CHECK(high.r > 0.9f); // yellow
     CHECK(high.b < 0.2f);
     auto luminance = [](Rgb c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; };
     for (double t = 0.0; t < 1.0; t += 0.01)

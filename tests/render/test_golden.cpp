@@ -19,7 +19,9 @@ Comparison against_reference(const test::GoldenFrame& frame, const std::string& 
     return compare_images(image, read_png(test::golden_path(name)), Tolerance{});
 }
 
-test::GoldenFrame golden(int index) { return test::golden_frames()[index]; }
+test::GoldenFrame golden(int index) {
+    return test::golden_frames()[index];
+}
 
 } // namespace
 

@@ -195,7 +195,8 @@ TEST_CASE("forty thousand spheres are drawn") {
     const Image image = Renderer().draw(s.view(), o);
     long dark = 0;
     for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) dark += image.pixel(x, y)[0] < 60 ? 1 : 0;
+        for (int x = 0; x < image.width; ++x)
+            dark += image.pixel(x, y)[0] < 60 ? 1 : 0;
     CHECK(dark > image.width * image.height / 5);
 }
 

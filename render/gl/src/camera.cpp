@@ -13,8 +13,12 @@ using Eigen::Matrix4d;
 using Eigen::Vector3d;
 using Eigen::Vector4d;
 
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
-Vector3d vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
+double radians(double degrees) {
+    return degrees * std::numbers::pi / 180.0;
+}
+Vector3d vec(const Vec3& v) {
+    return {v[0], v[1], v[2]};
+}
 
 std::array<double, 16> to_array(const Matrix4d& m) {
     std::array<double, 16> out{};
@@ -89,21 +93,24 @@ Camera front_camera() {
     return camera;
 }
 
-Camera oblique_camera() { return Camera{}; }
+Camera oblique_camera() {
+    return Camera{};
+}
 
 View make_view(const Camera& camera, const Container& container, int width, int height) {
     const double aspect = static_cast<double>(width) / height;
     const double top = camera.top > 0.0 ? camera.top : container.height;
     const auto corners = box_corners(Vector3d::Zero(), {container.length(), container.depth, top});
     const Vector3d centre(0.5 * container.length(), 0.5 * container.depth, 0.5 * top);
-    const Vector3d eye = camera.look_at ? vec(camera.eye) : fitted_eye(camera, corners, centre, aspect);
+    const Vector3d eye =
+        camera.look_at ? vec(camera.eye) : fitted_eye(camera, corners, centre, aspect);
     const Vector3d target = camera.look_at ? vec(camera.target) : centre;
 
     const Matrix4d view = look_at(eye, target);
     // Near and far planes bracket the whole container (spheres stay inside it), with
     // room for the largest sphere; the near plane never reaches the eye.
-    const auto all = box_corners(Vector3d::Zero(),
-                                 {container.length(), container.depth, container.height});
+    const auto all =
+        box_corners(Vector3d::Zero(), {container.length(), container.depth, container.height});
     double nearest = 1e300, farthest = 0.0;
     for (const auto& corner : all) {
         const double depth = -(view * corner.homogeneous()).z();

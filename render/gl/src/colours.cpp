@@ -12,8 +12,7 @@ Rgb parse_colour(const std::string& text) {
     const bool valid = hex.size() == 6 && std::all_of(hex.begin(), hex.end(), [](unsigned char c) {
                            return std::isxdigit(c) != 0;
                        });
-    if (!valid)
-        throw std::invalid_argument("'" + text + "' is not a colour; expected #rrggbb");
+    if (!valid) throw std::invalid_argument("'" + text + "' is not a colour; expected #rrggbb");
     auto channel = [&](int i) { return std::stoi(hex.substr(2 * i, 2), nullptr, 16) / 255.0f; };
     return {channel(0), channel(1), channel(2)};
 }

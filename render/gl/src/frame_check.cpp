@@ -62,8 +62,10 @@ Comparison compare_images(const Image& rendered, const Image& reference,
         for (int x = 0; x < reference.width; ++x) {
             const std::uint8_t* a = rendered.pixel(x, y);
             const std::uint8_t* b = reference.pixel(x, y);
-            for (int c = 0; c < 3; ++c) squared += double(a[c] - b[c]) * (a[c] - b[c]);
-            result.max_raw_difference = std::max(result.max_raw_difference, channel_difference(a, b));
+            for (int c = 0; c < 3; ++c)
+                squared += double(a[c] - b[c]) * (a[c] - b[c]);
+            result.max_raw_difference =
+                std::max(result.max_raw_difference, channel_difference(a, b));
             const int shifted =
                 std::max(outside_neighbourhood(rendered, reference, x, y, tolerance.shift),
                          outside_neighbourhood(reference, rendered, x, y, tolerance.shift));
@@ -79,8 +81,8 @@ Comparison compare_images(const Image& rendered, const Image& reference,
             d[3] = 255;
         }
     const double mse = squared / (3.0 * reference.width * reference.height);
-    result.psnr = mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse)
-                          : std::numeric_limits<double>::infinity();
+    result.psnr =
+        mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
     result.passed = result.pixels_over == 0 && result.psnr >= tolerance.min_psnr;
     return result;
 }

@@ -11,10 +11,11 @@
 namespace granclock::render::gl {
 namespace {
 
-OSMesaContext as_osmesa(void* context) { return static_cast<OSMesaContext>(context); }
+OSMesaContext as_osmesa(void* context) {
+    return static_cast<OSMesaContext>(context);
+}
 
-template <class Pointer>
-void load(Pointer& pointer, const char* name) {
+template <class Pointer> void load(Pointer& pointer, const char* name) {
     pointer = reinterpret_cast<Pointer>(OSMesaGetProcAddress(name));
     if (pointer == nullptr)
         throw RunError(std::string("OSMesa does not provide the OpenGL function ") + name);
@@ -24,11 +25,16 @@ void load(Pointer& pointer, const char* name) {
 
 Context::Context() {
     // Depth and multisampling live in our framebuffer objects, not in OSMesa's buffer.
-    const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,   0,
-                              OSMESA_PROFILE,      OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                              OSMESA_CONTEXT_MINOR_VERSION, 5,
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              4,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              5,
                               0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (context_ == nullptr)
@@ -40,7 +46,9 @@ Context::Context() {
 #undef GRANCLOCK_GL_LOAD
 }
 
-Context::~Context() { OSMesaDestroyContext(as_osmesa(context_)); }
+Context::~Context() {
+    OSMesaDestroyContext(as_osmesa(context_));
+}
 
 void Context::make_current() {
     if (!OSMesaMakeCurrent(as_osmesa(context_), dummy_pixel_, GL_UNSIGNED_BYTE, 1, 1))

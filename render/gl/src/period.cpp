@@ -10,13 +10,15 @@ namespace {
 std::vector<double> centred(std::span<const double> x) {
     const double mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
     std::vector<double> out(x.begin(), x.end());
-    for (auto& v : out) v -= mean;
+    for (auto& v : out)
+        v -= mean;
     return out;
 }
 
 double autocorrelation(const std::vector<double>& x, std::size_t lag) {
     double sum = 0.0;
-    for (std::size_t i = 0; i + lag < x.size(); ++i) sum += x[i] * x[i + lag];
+    for (std::size_t i = 0; i + lag < x.size(); ++i)
+        sum += x[i] * x[i + lag];
     return sum / static_cast<double>(x.size() - lag);
 }
 
@@ -29,13 +31,16 @@ double dominant_period(std::span<const double> t, std::span<const double> x) {
     const auto c = centred(x);
     const std::size_t max_lag = c.size() / 2;
     std::vector<double> ac(max_lag + 1);
-    for (std::size_t lag = 0; lag <= max_lag; ++lag) ac[lag] = autocorrelation(c, lag);
+    for (std::size_t lag = 0; lag <= max_lag; ++lag)
+        ac[lag] = autocorrelation(c, lag);
     if (ac[0] <= 0.0) throw no_oscillation;
     // Past the first positive lobe and the negative one after it, the largest value of
     // the next positive lobe is the first repeat.
     std::size_t lag = 1;
-    while (lag < max_lag && ac[lag] > 0.0) ++lag;
-    while (lag < max_lag && ac[lag] <= 0.0) ++lag;
+    while (lag < max_lag && ac[lag] > 0.0)
+        ++lag;
+    while (lag < max_lag && ac[lag] <= 0.0)
+        ++lag;
     if (lag == max_lag) throw no_oscillation;
     std::size_t best = lag;
     for (; lag < max_lag && ac[lag] > 0.0; ++lag)
@@ -59,7 +64,8 @@ std::vector<double> one_period_times(std::span<const double> t, std::span<const 
         if (upward && t[i] + period <= t.back()) start = t[i];
     }
     std::vector<double> times;
-    for (int k = 0; k < count; ++k) times.push_back(start + period * k / count);
+    for (int k = 0; k < count; ++k)
+        times.push_back(start + period * k / count);
     return times;
 }
 

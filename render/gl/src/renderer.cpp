@@ -50,7 +50,8 @@ std::vector<Segment> container_edges(const Container& c, double floor_height) {
     rectangle_z(H);
     if (floor_height != 0.0) rectangle_z(floor_height);
     for (double x : {0.0, L})
-        for (double y : {0.0, D}) edges.push_back({{x, y, 0}, {x, y, H}});
+        for (double y : {0.0, D})
+            edges.push_back({{x, y, 0}, {x, y, H}});
     rectangle_x(0.0, D, 0.0, H);
     rectangle_x(c.hole_y_min(), c.hole_y_max(), c.hole_z_min(), c.hole_z_max());
     return edges;
@@ -60,8 +61,8 @@ void push_quad_x(std::vector<float>& out, double x, double y0, double y1, double
                  Rgb colour, float alpha) {
     const double corners[6][2] = {{y0, z0}, {y1, z0}, {y1, z1}, {y0, z0}, {y1, z1}, {y0, z1}};
     for (const auto& yz : corners)
-        out.insert(out.end(), {float(x), float(yz[0]), float(yz[1]), colour.r, colour.g,
-                               colour.b, alpha});
+        out.insert(out.end(),
+                   {float(x), float(yz[0]), float(yz[1]), colour.r, colour.g, colour.b, alpha});
 }
 
 void push_quad_z(std::vector<float>& out, double z, double x1, double y1, Rgb colour) {
@@ -243,7 +244,8 @@ void Renderer::Impl::fill_spheres(const FrameView& frame, const Colours& colours
     std::vector<float> z;
     if (colours.by == ColourBy::Height) {
         z.resize(n);
-        for (std::size_t i = 0; i < n; ++i) z[i] = frame.positions[3 * i + 2];
+        for (std::size_t i = 0; i < n; ++i)
+            z[i] = frame.positions[3 * i + 2];
         heights = z;
     }
     const auto values = colours.by == ColourBy::Speed ? frame.speeds : heights;
@@ -267,10 +269,9 @@ void Renderer::Impl::fill_container(const FrameView& frame, const Colours& colou
     const Container& c = *frame.container;
     lines.clear();
     for (const auto& edge : container_edges(c, frame.floor_height))
-        lines.insert(lines.end(),
-                     {float(edge.a[0]), float(edge.a[1]), float(edge.a[2]), float(edge.b[0]),
-                      float(edge.b[1]), float(edge.b[2]), colours.edges.r, colours.edges.g,
-                      colours.edges.b, 1.0f});
+        lines.insert(lines.end(), {float(edge.a[0]), float(edge.a[1]), float(edge.a[2]),
+                                   float(edge.b[0]), float(edge.b[1]), float(edge.b[2]),
+                                   colours.edges.r, colours.edges.g, colours.edges.b, 1.0f});
     flats.clear();
     push_quad_z(flats, frame.floor_height, c.length(), c.depth, colours.floor);
     push_divider(flats, c, colours);
@@ -280,8 +281,8 @@ void Renderer::Impl::upload(GLuint buffer, const std::vector<float>& data) {
     const auto& g = gl();
     g.BindBuffer(GL_ARRAY_BUFFER, buffer);
     // Orphaning: a fresh store each frame, so no draw still reading the old one waits.
-    g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
-                 data.data(), GL_STREAM_DRAW);
+    g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                 GL_STREAM_DRAW);
 }
 
 void Renderer::Impl::render(const View& view, const RenderOptions& options) {
@@ -317,8 +318,7 @@ void Renderer::Impl::render(const View& view, const RenderOptions& options) {
                            projection_f.data());
         // A key light above, left of and in front of the viewer, in eye space.
         const Eigen::Vector3f light = Eigen::Vector3f(-0.45f, 0.6f, 0.66f).normalized();
-        g.Uniform3f(g.GetUniformLocation(sphere_program, "light"), light.x(), light.y(),
-                    light.z());
+        g.Uniform3f(g.GetUniformLocation(sphere_program, "light"), light.x(), light.y(), light.z());
         g.BindVertexArray(sphere_vao);
         g.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, sphere_count);
     }
@@ -383,7 +383,8 @@ Renderer::Impl::~Impl() {
     g.DeleteBuffers(3, buffers);
     const GLuint arrays[] = {sphere_vao, line_vao, flat_vao};
     g.DeleteVertexArrays(3, arrays);
-    for (GLuint program : {sphere_program, line_program, flat_program}) g.DeleteProgram(program);
+    for (GLuint program : {sphere_program, line_program, flat_program})
+        g.DeleteProgram(program);
 }
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
@@ -391,8 +392,12 @@ Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 Renderer::~Renderer() = default;
 
-bool Renderer::has_context() const { return impl_ && impl_->context != nullptr; }
-std::string Renderer::gl_renderer() const { return has_context() ? impl_->renderer_name : ""; }
+bool Renderer::has_context() const {
+    return impl_ && impl_->context != nullptr;
+}
+std::string Renderer::gl_renderer() const {
+    return has_context() ? impl_->renderer_name : "";
+}
 
 void Renderer::draw(const FrameView& frame, const RenderOptions& options, Image& out) {
     check_frame_view(frame, options);

@@ -11,17 +11,18 @@
 namespace granclock::render {
 namespace {
 
-template <class T, void (*Free)(T*)>
-struct Deleter {
+template <class T, void (*Free)(T*)> struct Deleter {
     void operator()(T* p) const { Free(p); }
 };
 using Surface = std::unique_ptr<cairo_surface_t, Deleter<cairo_surface_t, cairo_surface_destroy>>;
 using Cairo = std::unique_ptr<cairo_t, Deleter<cairo_t, cairo_destroy>>;
 
-void free_layout(PangoLayout* layout) { g_object_unref(layout); }
+void free_layout(PangoLayout* layout) {
+    g_object_unref(layout);
+}
 using Layout = std::unique_ptr<PangoLayout, Deleter<PangoLayout, free_layout>>;
-using Font =
-    std::unique_ptr<PangoFontDescription, Deleter<PangoFontDescription, pango_font_description_free>>;
+using Font = std::unique_ptr<PangoFontDescription,
+                             Deleter<PangoFontDescription, pango_font_description_free>>;
 
 // Cairo's ARGB32 is a native-endian 32-bit word per pixel; Image is R, G, B, A bytes.
 // Only opaque pictures pass here, so premultiplication changes nothing.
@@ -53,7 +54,8 @@ void draw_label(Image& image, const std::string& text, double x, double y, doubl
                px;
     };
     for (int py = 0; py < image.height; ++py)
-        for (int px = 0; px < image.width; ++px) *word(px, py) = to_argb(image.pixel(px, py));
+        for (int px = 0; px < image.width; ++px)
+            *word(px, py) = to_argb(image.pixel(px, py));
     cairo_surface_mark_dirty(surface.get());
 
     Cairo cr(cairo_create(surface.get()));
@@ -70,7 +72,8 @@ void draw_label(Image& image, const std::string& text, double x, double y, doubl
     cairo_surface_flush(surface.get());
 
     for (int py = 0; py < image.height; ++py)
-        for (int px = 0; px < image.width; ++px) from_argb(*word(px, py), image.pixel(px, py));
+        for (int px = 0; px < image.width; ++px)
+            from_argb(*word(px, py), image.pixel(px, py));
 }
 
 Image draw_strip(Renderer& renderer, std::span<const FrameView> frames,

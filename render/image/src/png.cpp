@@ -11,8 +11,7 @@
 namespace granclock {
 
 Image read_png(const std::string& path) {
-    if (!std::filesystem::is_regular_file(path))
-        throw InputError(path + ": PNG file not found");
+    if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": PNG file not found");
     png_image png{};
     png.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_file(&png, path.c_str()))

@@ -20,17 +20,18 @@ struct Tolerance {
 };
 
 struct Comparison {
-    double psnr = 0.0;             // dB; infinity for identical pictures
-    int max_raw_difference = 0;    // largest channel difference, same pixel
-    int max_difference = 0;        // largest outside the neighbourhood range (Tolerance bounds it)
-    long pixels_over = 0;          // pixels whose shifted difference exceeds the tolerance
+    double psnr = 0.0;          // dB; infinity for identical pictures
+    int max_raw_difference = 0; // largest channel difference, same pixel
+    int max_difference = 0;     // largest outside the neighbourhood range (Tolerance bounds it)
+    long pixels_over = 0;       // pixels whose shifted difference exceeds the tolerance
     bool passed = false;
-    Image difference;              // reference dimmed to grey, failing pixels in red
-    std::string summary() const;   // one line: PSNR, both differences, pixels over
+    Image difference;            // reference dimmed to grey, failing pixels in red
+    std::string summary() const; // one line: PSNR, both differences, pixels over
 };
 
 // Throws InputError when the sizes differ.
-Comparison compare_images(const Image& rendered, const Image& reference, const Tolerance& tolerance);
+Comparison compare_images(const Image& rendered, const Image& reference,
+                          const Tolerance& tolerance);
 
 // compare_images against the PNG at `reference_path` (InputError when missing, not a PNG
 // or of another size); on failure the difference image is written to `difference_path`.

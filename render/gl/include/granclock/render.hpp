@@ -55,11 +55,11 @@ struct RenderOptions {
 // One frame as the renderer sees it; the spans are only read during draw().
 struct FrameView {
     const Container* container = nullptr;
-    std::span<const float> positions;          // 3 per sphere: x y z
-    std::span<const std::uint8_t> species;     // per sphere: kSmall or kLarge
-    std::array<double, 2> radius{1.0, 2.0};    // per species
+    std::span<const float> positions;       // 3 per sphere: x y z
+    std::span<const std::uint8_t> species;  // per sphere: kSmall or kLarge
+    std::array<double, 2> radius{1.0, 2.0}; // per species
     double floor_height = 0.0;
-    std::span<const float> speeds;             // per sphere; needed only for ColourBy::Speed
+    std::span<const float> speeds; // per sphere; needed only for ColourBy::Speed
 };
 
 // Owns one OSMesa context and its GL objects, created on the first draw and reused for
@@ -78,7 +78,7 @@ class Renderer {
     void draw(const FrameView& frame, const RenderOptions& options, Image& out);
     Image draw(const FrameView& frame, const RenderOptions& options);
 
-    bool has_context() const; // false until the first draw
+    bool has_context() const;        // false until the first draw
     std::string gl_renderer() const; // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"; empty before
 
   private:
