@@ -77,7 +77,8 @@ void MoviePipeline::Impl::encode() {
                 changed.wait(lock, [&] {
                     return error || converted.count(encoded) != 0 || (closing && encoded == pushed);
                 });
-                if (error || converted.count(encoded) == 0) return;
+                // After a worker's error the frames before it are still written.
+                if (converted.count(encoded) == 0) return;
                 auto next = converted.find(encoded);
                 frame = std::move(next->second);
                 converted.erase(next);
