@@ -1,1 +1,5 @@
-# Benchmark of granclock_render lands here.
+# Renderer speed: frames per second and the time of a 4K still; writes a POV-Ray scene
+# of the same frame for compare_povray.sh.
+add_executable(render_bench render_bench.cpp povray_scene.cpp)
+target_link_libraries(render_bench PRIVATE granclock_render)
+granclock_warnings(render_bench)
