@@ -51,7 +51,8 @@ Scene scaled_scene(int n_total) {
     scene.system.container.compartment_width *= std::sqrt(factor);
     scene.system.container.depth *= std::sqrt(factor);
     scene.system.container.hole_center_y = 0.5 * scene.system.container.depth;
-    for (auto& s : scene.system.species) s.count = static_cast<int>(std::lround(s.count * factor));
+    for (auto& s : scene.system.species)
+        s.count = static_cast<int>(std::lround(s.count * factor));
     return scene;
 }
 
@@ -69,7 +70,8 @@ int main(int argc, char** argv) {
     const EventStats before = sim.stats();
     const auto samples = measure(sim, events, repeats);
     std::vector<double> collisions, all;
-    for (const auto& s : samples) collisions.push_back(s.collisions_per_second), all.push_back(s.events_per_second);
+    for (const auto& s : samples)
+        collisions.push_back(s.collisions_per_second), all.push_back(s.events_per_second);
     std::printf("scene: %s (N = %d)\n", scene.name.c_str(), sim.particle_count());
     std::printf("collisions_per_second: %.0f\n", median(collisions));
     std::printf("events_per_second: %.0f\n", median(all));
@@ -88,7 +90,8 @@ int main(int argc, char** argv) {
         Simulator big(scaled.system, scaled.engine, scaled.initial);
         big.advance_events(events / 2); // warm-up
         std::vector<double> costs;
-        for (const auto& s : measure(big, events, 3)) costs.push_back(s.ns_per_event);
+        for (const auto& s : measure(big, events, 3))
+            costs.push_back(s.ns_per_event);
         const double cost = median(costs);
         if (n == 400) base_cost = cost;
         std::printf("ns_per_event_N%d: %.1f\n", n, cost);

@@ -31,31 +31,33 @@ void check_law(const Simulator::CollisionRecord& c, void* user) {
         for (int d = 0; d < 3; ++d) {
             const double p_before = ma * c.va_before[d] + mb * c.vb_before[d];
             const double p_after = ma * c.va_after[d] + mb * c.vb_after[d];
-            k.worst_momentum = std::max(k.worst_momentum,
-                                        std::abs(p_after - p_before) / (1 + std::abs(p_before)));
+            k.worst_momentum =
+                std::max(k.worst_momentum, std::abs(p_after - p_before) / (1 + std::abs(p_before)));
             rel_before[d] = c.va_before[d] - c.vb_before[d];
             rel_after[d] = c.va_after[d] - c.vb_after[d];
         }
         const double vn = dot(rel_before, c.normal), vn_after = dot(rel_after, c.normal);
         k.worst_normal = std::max(k.worst_normal, std::abs(vn_after + c.restitution * vn));
         for (int d = 0; d < 3; ++d)
-            k.worst_tangent = std::max(k.worst_tangent, std::abs((rel_after[d] - vn_after * c.normal[d]) -
-                                                                 (rel_before[d] - vn * c.normal[d])));
+            k.worst_tangent =
+                std::max(k.worst_tangent, std::abs((rel_after[d] - vn_after * c.normal[d]) -
+                                                   (rel_before[d] - vn * c.normal[d])));
         return;
     }
     const double vn = dot(c.va_before, c.normal), vn_after = dot(c.va_after, c.normal);
     if (c.type == EventType::Floor) {
         ++k.floors;
         const double vb = k.system->drive.floor_speed();
-        k.worst_normal = std::max(k.worst_normal,
-                                  std::abs(vn_after - ((1 + c.restitution) * vb - c.restitution * vn)));
+        k.worst_normal = std::max(
+            k.worst_normal, std::abs(vn_after - ((1 + c.restitution) * vb - c.restitution * vn)));
     } else {
         ++k.walls;
         k.worst_normal = std::max(k.worst_normal, std::abs(vn_after + c.restitution * vn));
     }
     for (int d = 0; d < 3; ++d)
-        k.worst_tangent = std::max(k.worst_tangent, std::abs((c.va_after[d] - vn_after * c.normal[d]) -
-                                                             (c.va_before[d] - vn * c.normal[d])));
+        k.worst_tangent =
+            std::max(k.worst_tangent, std::abs((c.va_after[d] - vn_after * c.normal[d]) -
+                                               (c.va_before[d] - vn * c.normal[d])));
 }
 
 } // namespace
@@ -82,8 +84,8 @@ TEST_CASE("the TC model makes a collision elastic right after another", "[collis
     system.restitution.contact_duration = 10.0; // every collision within 10 of the last is elastic
     system.species[kSmall].count = 2;
     system.species[kLarge].count = 0;
-    Simulator sim = Simulator::from_particles(system, {}, {kSmall, kSmall}, {20, 25, 1.5, 24, 25, 1.5},
-                                              {1, 0, -0.5, -1, 0, -0.5});
+    Simulator sim = Simulator::from_particles(
+        system, {}, {kSmall, kSmall}, {20, 25, 1.5, 24, 25, 1.5}, {1, 0, -0.5, -1, 0, -0.5});
     std::vector<double> restitutions;
     sim.set_collision_observer(
         [](const Simulator::CollisionRecord& c, void* user) {

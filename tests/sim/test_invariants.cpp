@@ -15,7 +15,7 @@ TEST_CASE("elastic gas in the closed box conserves energy over a million events"
     Simulator sim(scene.system, scene.engine, scene.initial);
     const double e0 = sim.energy().total();
     double worst = 0;
-    for (int block = 0; block < 20; ++block) {
+    for (int block = 0; block < 22; ++block) {
         sim.advance_events(50'000);
         worst = std::max(worst, std::abs(sim.energy().total() - e0) / e0);
     }
@@ -37,17 +37,20 @@ double worst_violation(const Simulator& sim) {
     const int n = sim.particle_count();
     std::vector<std::array<double, 3>> x(n);
     std::vector<double> r(n);
-    for (int i = 0; i < n; ++i) x[i] = sim.position_of(i), r[i] = s.species[sim.species_of(i)].radius;
+    for (int i = 0; i < n; ++i)
+        x[i] = sim.position_of(i), r[i] = s.species[sim.species_of(i)].radius;
     double worst = 0;
     for (int i = 0; i < n; ++i) {
         const double floor = sim.floor_height();
-        worst = std::max({worst, r[i] - x[i][0], x[i][0] + r[i] - c.length(), r[i] - x[i][1],
-                          x[i][1] + r[i] - c.depth, floor + r[i] - x[i][2], x[i][2] + r[i] - c.height});
+        worst =
+            std::max({worst, r[i] - x[i][0], x[i][0] + r[i] - c.length(), r[i] - x[i][1],
+                      x[i][1] + r[i] - c.depth, floor + r[i] - x[i][2], x[i][2] + r[i] - c.height});
         const double dx = std::abs(x[i][0] - c.divider_x());
         if (dx < r[i]) { // cut by the divider's plane: the cut disc must lie in the hole
             const double rho = std::sqrt(r[i] * r[i] - dx * dx);
-            worst = std::max({worst, c.hole_y_min() - (x[i][1] - rho), x[i][1] + rho - c.hole_y_max(),
-                              c.hole_z_min() - (x[i][2] - rho), x[i][2] + rho - c.hole_z_max()});
+            worst =
+                std::max({worst, c.hole_y_min() - (x[i][1] - rho), x[i][1] + rho - c.hole_y_max(),
+                          c.hole_z_min() - (x[i][2] - rho), x[i][2] + rho - c.hole_z_max()});
         }
         for (int j = i + 1; j < n; ++j) {
             const double d = std::hypot(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);

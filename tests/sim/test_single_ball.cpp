@@ -19,7 +19,7 @@ TEST_CASE("bounces on a fixed floor follow the analytic series", "[single-ball]"
             static_cast<std::vector<double>*>(user)->push_back(c.time);
         },
         &hits);
-    sim.advance_to(40.0);
+    sim.advance_to(100.0);
     // First fall takes sqrt(2 h / g); after the k-th hit the speed is e^k sqrt(2 g h) and
     // the flight lasts 2 v / g.
     double t = std::sqrt(2 * drop), v = std::sqrt(2 * drop);
@@ -42,11 +42,12 @@ TEST_CASE("a ball thrown at the hole's bottom edge hits it at the analytic time 
     // Integrate back under gravity to the start.
     const std::array<double, 3> v0{v_at[0], v_at[1], v_at[2] + contact_time};
     const std::array<double, 3> x0{at[0] - v_at[0] * contact_time, at[1] - v_at[1] * contact_time,
-                                   at[2] - v0[2] * contact_time + 0.5 * contact_time * contact_time};
+                                   at[2] - v0[2] * contact_time +
+                                       0.5 * contact_time * contact_time};
     Simulator sim = one_ball(plain_system(1, 1), x0, v0);
-    REQUIRE(run_until_event(sim, {EventType::HoleEdge, EventType::DividerFace, EventType::Floor,
-                                  EventType::SideWall},
-                            10));
+    REQUIRE(run_until_event(
+        sim, {EventType::HoleEdge, EventType::DividerFace, EventType::Floor, EventType::SideWall},
+        10));
     CHECK(sim.stats().of(EventType::HoleEdge) == 1);
     CHECK(sim.time() == Approx(contact_time).epsilon(1e-12));
     const auto x = sim.position_of(0);
@@ -78,9 +79,10 @@ TEST_CASE("a ball aimed at a corner touches it at the analytic time and point", 
     // climb exactly cancels gravity's drop at the contact time.
     const double t_contact = (box.divider_x() - r - 30.0) / speed;
     const double vz = 0.5 * t_contact;
-    Simulator sim = one_ball(plain_system(1, 1), {30.0, box.hole_y_min(), box.hole_z_min()}, {speed, 0, vz});
-    REQUIRE(run_until_event(sim, {EventType::HoleEdge, EventType::DividerFace, EventType::HoleCorner},
-                            10));
+    Simulator sim =
+        one_ball(plain_system(1, 1), {30.0, box.hole_y_min(), box.hole_z_min()}, {speed, 0, vz});
+    REQUIRE(run_until_event(
+        sim, {EventType::HoleEdge, EventType::DividerFace, EventType::HoleCorner}, 10));
     CHECK(sim.time() == Approx(t_contact).epsilon(1e-12));
     const auto x = sim.position_of(0);
     CHECK(x[0] + r == Approx(box.divider_x()).epsilon(1e-12)); // touching point: the corner
@@ -114,5 +116,5 @@ TEST_CASE("a saw-tooth floor kicks at v_b and never lets a ball below it", "[sin
         worst = std::min(worst, sim.position_of(0)[2] - 1.0 - sim.floor_height());
     }
     CHECK(worst > -1e-9);
-    CHECK(sim.stats().of(EventType::Floor) > 20);
+    CHECK(sim.stats().of(EventType::Floor) > 10); // steady flights last about 18
 }

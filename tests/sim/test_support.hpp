@@ -31,7 +31,8 @@ inline Simulator one_ball(const System& system, std::array<double, 3> x, std::ar
 inline bool run_until_event(Simulator& sim, std::initializer_list<EventType> kinds, double t_max) {
     auto seen = [&] {
         std::uint64_t n = 0;
-        for (EventType k : kinds) n += sim.stats().of(k);
+        for (EventType k : kinds)
+            n += sim.stats().of(k);
         return n;
     };
     const std::uint64_t before = seen();

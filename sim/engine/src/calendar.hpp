@@ -13,10 +13,13 @@ class Calendar {
         times_ = times;
         const int n = static_cast<int>(times->size());
         leaves_ = 1;
-        while (leaves_ < n) leaves_ *= 2;
+        while (leaves_ < n)
+            leaves_ *= 2;
         winner_.assign(2 * leaves_, -1);
-        for (int i = 0; i < n; ++i) winner_[leaves_ + i] = i;
-        for (int node = leaves_ - 1; node >= 1; --node) winner_[node] = earlier(node);
+        for (int i = 0; i < n; ++i)
+            winner_[leaves_ + i] = i;
+        for (int node = leaves_ - 1; node >= 1; --node)
+            winner_[node] = earlier(node);
     }
 
     // Call after the prediction of `particle` changed.

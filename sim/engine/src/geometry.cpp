@@ -45,16 +45,22 @@ double ContainerGeometry::ceiling(const Motion& m, double radius) const {
 
 Vec3 ContainerGeometry::side_wall_normal(int which) const {
     switch (which) {
-    case 0: return {1, 0, 0};
-    case 1: return {-1, 0, 0};
-    case 2: return {0, 1, 0};
-    default: return {0, -1, 0};
+    case 0:
+        return {1, 0, 0};
+    case 1:
+        return {-1, 0, 0};
+    case 2:
+        return {0, 1, 0};
+    default:
+        return {0, -1, 0};
     }
 }
 
 namespace {
 
-bool inside_open_interval(double v, double lo, double hi) { return v > lo && v < hi; }
+bool inside_open_interval(double v, double lo, double hi) {
+    return v > lo && v < hi;
+}
 
 } // namespace
 

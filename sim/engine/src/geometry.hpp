@@ -47,8 +47,7 @@ class ContainerGeometry {
     const Container& container() const { return c_; }
 
   private:
-    double edge_contact(const Motion& m, double radius, double horizon, int edge,
-                        int& which) const;
+    double edge_contact(const Motion& m, double radius, double horizon, int edge, int& which) const;
     double corner_contact(const Motion& m, double radius, double from, double horizon,
                           int corner) const;
     Vec3 corner_point(int corner) const;

@@ -54,7 +54,9 @@ class PlacementGrid {
                 static_cast<long>(std::floor(p[1] / cell_)),
                 static_cast<long>(std::floor(p[2] / cell_))};
     }
-    static long key(long x, long y, long z) { return (x * 73856093L) ^ (y * 19349663L) ^ (z * 83492791L); }
+    static long key(long x, long y, long z) {
+        return (x * 73856093L) ^ (y * 19349663L) ^ (z * 83492791L);
+    }
 
     double cell_;
     std::unordered_map<long, std::vector<int>> cells_;
@@ -76,8 +78,8 @@ double automatic_fill_height(const System& system, const InitialState& initial) 
 
 ParticleSet place_initial(const System& system, const InitialState& initial, std::mt19937_64& rng) {
     const Container& box = system.container;
-    const double top = initial.fill_height > 0 ? initial.fill_height
-                                               : automatic_fill_height(system, initial);
+    const double top =
+        initial.fill_height > 0 ? initial.fill_height : automatic_fill_height(system, initial);
     ParticleSet set;
     PlacementGrid grid(2 * system.max_radius());
     // Large spheres first: they are the hard ones to fit.
@@ -96,10 +98,11 @@ ParticleSet place_initial(const System& system, const InitialState& initial, std
             int attempt = 0;
             do {
                 if (++attempt > 20000)
-                    throw InputError(
-                        "initial state: cannot place " + std::to_string(species.count) +
-                        " spheres of radius " + std::to_string(r) + " without overlap below z = " +
-                        std::to_string(top) + "; lower the counts or raise initial.fill_height");
+                    throw InputError("initial state: cannot place " +
+                                     std::to_string(species.count) + " spheres of radius " +
+                                     std::to_string(r) +
+                                     " without overlap below z = " + std::to_string(top) +
+                                     "; lower the counts or raise initial.fill_height");
                 p[0] = x_min + (x_max - x_min) * uniform01(rng);
                 p[1] = r + (box.depth - 2 * r) * uniform01(rng);
                 p[2] = r + (top - 2 * r) * uniform01(rng);
@@ -109,7 +112,8 @@ ParticleSet place_initial(const System& system, const InitialState& initial, std
             set.position.insert(set.position.end(), p, p + 3);
             grid.insert(p, index);
             const double spread = std::sqrt(initial.temperature / species.mass);
-            for (int d = 0; d < 3; ++d) set.velocity.push_back(spread * standard_normal(rng));
+            for (int d = 0; d < 3; ++d)
+                set.velocity.push_back(spread * standard_normal(rng));
         }
     }
     return set;

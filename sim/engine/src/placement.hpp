@@ -17,7 +17,9 @@ struct ParticleSet {
 
 // Uniform in [0, 1) from 53 random bits: the same on every platform, unlike
 // std::uniform_real_distribution, so that a seed gives the same run everywhere.
-inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+inline double uniform01(std::mt19937_64& rng) {
+    return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 // Standard normal by Box-Muller, without a cached second value (the state is the engine's).
 double standard_normal(std::mt19937_64& rng);
 

@@ -8,7 +8,8 @@ namespace granclock::detail {
 Polynomial Polynomial::derivative() const {
     Polynomial d;
     d.degree = degree > 0 ? degree - 1 : 0;
-    for (int k = 1; k <= degree; ++k) d.c[k - 1] = k * c[k];
+    for (int k = 1; k <= degree; ++k)
+        d.c[k - 1] = k * c[k];
     return d;
 }
 
@@ -18,7 +19,8 @@ Polynomial squared_norm(const Polynomial* parts, int count) {
     for (int i = 0; i < count; ++i) {
         const Polynomial& p = parts[i];
         for (int a = 0; a <= p.degree; ++a)
-            for (int b = 0; b <= p.degree; ++b) sum.c[a + b] += p.c[a] * p.c[b];
+            for (int b = 0; b <= p.degree; ++b)
+                sum.c[a + b] += p.c[a] * p.c[b];
         sum.degree = std::max(sum.degree, 2 * p.degree);
     }
     return sum;

@@ -17,7 +17,8 @@ struct Polynomial {
 
     double operator()(double t) const {
         double value = c[degree];
-        for (int k = degree - 1; k >= 0; --k) value = value * t + c[k];
+        for (int k = degree - 1; k >= 0; --k)
+            value = value * t + c[k];
         return value;
     }
     Polynomial derivative() const;

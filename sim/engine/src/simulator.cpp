@@ -14,15 +14,24 @@ namespace granclock {
 
 std::string_view event_type_name(EventType type) {
     switch (type) {
-    case EventType::Pair: return "pair";
-    case EventType::SideWall: return "side_wall";
-    case EventType::Ceiling: return "ceiling";
-    case EventType::Floor: return "floor";
-    case EventType::DividerFace: return "divider_face";
-    case EventType::HoleEdge: return "hole_edge";
-    case EventType::HoleCorner: return "hole_corner";
-    case EventType::CellCrossing: return "cell_crossing";
-    case EventType::Rebase: return "rebase";
+    case EventType::Pair:
+        return "pair";
+    case EventType::SideWall:
+        return "side_wall";
+    case EventType::Ceiling:
+        return "ceiling";
+    case EventType::Floor:
+        return "floor";
+    case EventType::DividerFace:
+        return "divider_face";
+    case EventType::HoleEdge:
+        return "hole_edge";
+    case EventType::HoleCorner:
+        return "hole_corner";
+    case EventType::CellCrossing:
+        return "cell_crossing";
+    case EventType::Rebase:
+        return "rebase";
     }
     return "unknown";
 }
@@ -37,7 +46,8 @@ std::uint64_t EventStats::collisions() const {
 
 std::uint64_t EventStats::total() const {
     std::uint64_t sum = 0;
-    for (auto n : count) sum += n;
+    for (auto n : count)
+        sum += n;
     return sum;
 }
 
@@ -47,9 +57,9 @@ using detail::Vec3;
 namespace {
 
 struct Particle {
-    Vec3 x;                // centre at local time t
-    Vec3 v;                // velocity at local time t
-    double t = 0;          // local time of x, v
+    Vec3 x;                    // centre at local time t
+    Vec3 v;                    // velocity at local time t
+    double t = 0;              // local time of x, v
     double last_collision = 0; // local time of the last collision (TC model)
     std::uint32_t version = 0; // bumped whenever the velocity changes
     int cell = -1, next = -1, prev = -1;
@@ -72,7 +82,9 @@ enum CellFlag : std::uint8_t {
     kNearRim = 128, // the hole's edges and corners
 };
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const Vec3& a, const Vec3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 } // namespace
 
@@ -87,8 +99,8 @@ struct Simulator::Impl {
     std::mt19937_64 rng;
     EventStats stats;
 
-    double origin = 0; // absolute time of local time 0
-    double now = 0;    // local time
+    double origin = 0;      // absolute time of local time 0
+    double now = 0;         // local time
     double floor_phase = 0; // saw-tooth phase at local time 0, in [0, period)
 
     // Cells.
@@ -161,7 +173,8 @@ struct Simulator::Impl {
             f |= kNearDivider;
             // The rim is reachable unless the cell, grown by a radius, lies wholly inside
             // the hole or wholly away from it.
-            const bool touches_hole = y1 + reach >= c.hole_y_min() && y0 - reach <= c.hole_y_max() &&
+            const bool touches_hole = y1 + reach >= c.hole_y_min() &&
+                                      y0 - reach <= c.hole_y_max() &&
                                       z1 + reach >= c.hole_z_min() && z0 - reach <= c.hole_z_max();
             const bool inside_hole = y0 - reach > c.hole_y_min() && y1 + reach < c.hole_y_max() &&
                                      z0 - reach > c.hole_z_min() && z1 + reach < c.hole_z_max();
@@ -205,10 +218,10 @@ struct Simulator::Impl {
     detail::Motion motion_at(int i, double t) const {
         const Particle& p = particles[i];
         const double dt = t - p.t;
-        return {{p.x[0] + p.v[0] * dt, p.x[1] + p.v[1] * dt,
-                 p.x[2] + (p.v[2] - 0.5 * g() * dt) * dt},
-                {p.v[0], p.v[1], p.v[2] - g() * dt},
-                g()};
+        return {
+            {p.x[0] + p.v[0] * dt, p.x[1] + p.v[1] * dt, p.x[2] + (p.v[2] - 0.5 * g() * dt) * dt},
+            {p.v[0], p.v[1], p.v[2] - g() * dt},
+            g()};
     }
 
     void bring_to(int i, double t) {
@@ -228,11 +241,13 @@ struct Simulator::Impl {
     // ---- predictions -------------------------------------------------------------------
 
     // Leaving the cell through one of its six faces.
-    void predict_cell_crossing(const detail::Motion& m, int cell, double& best, Prediction& out) const {
+    void predict_cell_crossing(const detail::Motion& m, int cell, double& best,
+                               Prediction& out) const {
         const auto ic = cell_coords(cell);
         for (int d = 0; d < 2; ++d) {
             if (m.v[d] > 0 && ic[d] < cells[d] - 1) {
-                const double tau = detail::time_to_reach(m.p[d], m.v[d], (ic[d] + 1) * cell_width[d]);
+                const double tau =
+                    detail::time_to_reach(m.p[d], m.v[d], (ic[d] + 1) * cell_width[d]);
                 if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 2 * d + 1};
             } else if (m.v[d] < 0 && ic[d] > 0) {
                 const double tau = detail::time_to_reach(m.p[d], m.v[d], ic[d] * cell_width[d]);
@@ -240,7 +255,8 @@ struct Simulator::Impl {
             }
         }
         if (ic[2] < cells[2] - 1) {
-            const double tau = detail::time_to_rise_to(m.p[2], m.v[2], m.g, (ic[2] + 1) * cell_width[2]);
+            const double tau =
+                detail::time_to_rise_to(m.p[2], m.v[2], m.g, (ic[2] + 1) * cell_width[2]);
             if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 5};
         }
         if (ic[2] > 0) {
@@ -256,13 +272,14 @@ struct Simulator::Impl {
         // there; periods are searched one by one, from when the sphere is low enough.
         const double stroke = system.drive.amplitude, vb = system.drive.floor_speed();
         const double period = system.drive.period();
-        double from = m.p[2] - r > stroke ? detail::time_to_fall_to(m.p[2], m.v[2], m.g, stroke + r) : 0.0;
-        while (from <= horizon) {
-            const double k = std::floor((now + from + floor_phase) / period);
+        double from =
+            m.p[2] - r > stroke ? detail::time_to_fall_to(m.p[2], m.v[2], m.g, stroke + r) : 0.0;
+        // Periods are counted, not recomputed from `from`, so round-off cannot repeat one.
+        for (double k = std::floor((now + from + floor_phase) / period); from <= horizon; ++k) {
             const double start = k * period - floor_phase - now; // period start, from now
             const double end = std::min(start + period, horizon);
-            detail::Polynomial gap{{m.p[2] - r + vb * start, m.v[2] - vb, -0.5 * m.g}, 2};
-            const double tau = detail::first_contact(gap, from, end);
+            const detail::Polynomial gap{{m.p[2] - r + vb * start, m.v[2] - vb, -0.5 * m.g}, 2};
+            const double tau = detail::first_contact(gap, std::max(from, start), end);
             if (tau != kNever) return tau;
             from = start + period;
         }
@@ -313,7 +330,8 @@ struct Simulator::Impl {
         prediction_time[i] = now + best;
     }
 
-    void predict_pairs(int i, const detail::Motion& m, double r, double& best, Prediction& next) const {
+    void predict_pairs(int i, const detail::Motion& m, double r, double& best,
+                       Prediction& next) const {
         const auto ic = cell_coords(particles[i].cell);
         for (int dz = -1; dz <= 1; ++dz) {
             const int z = ic[2] + dz;
@@ -347,7 +365,8 @@ struct Simulator::Impl {
         return now - particles[i].last_collision < system.restitution.contact_duration;
     }
 
-    void notify(EventType type, int a, int b, double e, const Vec3& n, const Vec3& va, const Vec3& vb) {
+    void notify(EventType type, int a, int b, double e, const Vec3& n, const Vec3& va,
+                const Vec3& vb) {
         if (!observer) return;
         const Vec3 none{};
         observer({type, a, b, origin + now, e, n, va, particles[a].v, b >= 0 ? vb : none,
@@ -362,7 +381,8 @@ struct Simulator::Impl {
         Particle& b = particles[j];
         Vec3 n{a.x[0] - b.x[0], a.x[1] - b.x[1], a.x[2] - b.x[2]};
         const double dist = std::sqrt(dot(n, n));
-        for (double& c : n) c /= dist;
+        for (double& c : n)
+            c /= dist;
         const double e = elastic_by_tc(i) || elastic_by_tc(j) ? 1.0 : system.restitution.particle;
         const Vec3 va = a.v, vb = b.v;
         const double vn = (va[0] - vb[0]) * n[0] + (va[1] - vb[1]) * n[1] + (va[2] - vb[2]) * n[2];
@@ -385,7 +405,8 @@ struct Simulator::Impl {
         const Vec3 va = a.v;
         const double vn = dot(a.v, n);
         if (vn < 0)
-            for (int d = 0; d < 3; ++d) a.v[d] -= (1 + e) * vn * n[d];
+            for (int d = 0; d < 3; ++d)
+                a.v[d] -= (1 + e) * vn * n[d];
         finish_wall_collision(i, type, e, n, va);
     }
 
@@ -435,7 +456,9 @@ struct Simulator::Impl {
             reschedule(i);
             reschedule(event.partner);
             return;
-        case EventType::CellCrossing: cross_cell(i, event.which); break;
+        case EventType::CellCrossing:
+            cross_cell(i, event.which);
+            break;
         case EventType::SideWall:
             bring_to(i, now);
             collide_fixed(i, event.type, geometry.side_wall_normal(event.which));
@@ -454,7 +477,8 @@ struct Simulator::Impl {
             bring_to(i, now);
             collide_fixed(i, event.type, geometry.divider_normal(event.which, particles[i].x));
             break;
-        case EventType::Rebase: break;
+        case EventType::Rebase:
+            break;
         }
         reschedule(i);
     }
@@ -481,8 +505,8 @@ struct Simulator::Impl {
         const double elapsed = origin + now - time_at_check;
         if (elapsed < 1e-6) {
             std::ostringstream what;
-            what << "simulated time stopped advancing at t = " << origin + now << " ("
-                 << kWindow << " events within " << elapsed
+            what << "simulated time stopped advancing at t = " << origin + now << " (" << kWindow
+                 << " events within " << elapsed
                  << "): inelastic collapse; raise collisions.contact_duration (TC model)";
             throw RunError(what.str());
         }
@@ -518,7 +542,8 @@ struct Simulator::Impl {
             cell_insert(static_cast<int>(i), cell_of_position(particles[i].x));
         predictions.assign(particles.size(), Prediction{});
         prediction_time.assign(particles.size(), kNever);
-        for (std::size_t i = 0; i < particles.size(); ++i) predict(static_cast<int>(i));
+        for (std::size_t i = 0; i < particles.size(); ++i)
+            predict(static_cast<int>(i));
         calendar.reset(&prediction_time);
         events_at_check = stats.total() + stats.stale;
         time_at_check = origin;
@@ -565,9 +590,8 @@ Simulator::Simulator(const System& system, const EngineOptions& options, const E
 }
 
 Simulator Simulator::from_particles(const System& system, const EngineOptions& options,
-                                    std::vector<std::uint8_t> species,
-                                    std::vector<double> position, std::vector<double> velocity,
-                                    std::uint64_t seed) {
+                                    std::vector<std::uint8_t> species, std::vector<double> position,
+                                    std::vector<double> velocity, std::uint64_t seed) {
     auto impl = std::make_unique<Impl>(system, options);
     impl->rng.seed(seed);
     impl->load(species, position, velocity);
@@ -579,7 +603,9 @@ Simulator::Simulator(Simulator&&) noexcept = default;
 Simulator& Simulator::operator=(Simulator&&) noexcept = default;
 Simulator::~Simulator() = default;
 
-void Simulator::advance_to(double t) { impl_->advance_to(t); }
+void Simulator::advance_to(double t) {
+    impl_->advance_to(t);
+}
 
 void Simulator::advance_events(std::uint64_t count) {
     for (std::uint64_t k = 0; k < count; ++k) {
@@ -589,11 +615,21 @@ void Simulator::advance_events(std::uint64_t count) {
     }
 }
 
-double Simulator::time() const { return impl_->origin + impl_->now; }
-int Simulator::particle_count() const { return static_cast<int>(impl_->particles.size()); }
-const System& Simulator::system() const { return impl_->system; }
-const EventStats& Simulator::stats() const { return impl_->stats; }
-double Simulator::floor_height() const { return impl_->floor_height_at(impl_->now); }
+double Simulator::time() const {
+    return impl_->origin + impl_->now;
+}
+int Simulator::particle_count() const {
+    return static_cast<int>(impl_->particles.size());
+}
+const System& Simulator::system() const {
+    return impl_->system;
+}
+const EventStats& Simulator::stats() const {
+    return impl_->stats;
+}
+double Simulator::floor_height() const {
+    return impl_->floor_height_at(impl_->now);
+}
 
 Counts Simulator::counts() const {
     Counts c;
@@ -623,13 +659,20 @@ void Simulator::positions(std::vector<float>& xyz) const {
     xyz.resize(3 * impl_->particles.size());
     for (int i = 0; i < particle_count(); ++i) {
         const auto m = impl_->motion_at(i, impl_->now);
-        for (int d = 0; d < 3; ++d) xyz[3 * i + d] = static_cast<float>(m.p[d]);
+        for (int d = 0; d < 3; ++d)
+            xyz[3 * i + d] = static_cast<float>(m.p[d]);
     }
 }
 
-std::array<double, 3> Simulator::position_of(int i) const { return impl_->motion_at(i, impl_->now).p; }
-std::array<double, 3> Simulator::velocity_of(int i) const { return impl_->motion_at(i, impl_->now).v; }
-std::uint8_t Simulator::species_of(int i) const { return impl_->particles[i].species; }
+std::array<double, 3> Simulator::position_of(int i) const {
+    return impl_->motion_at(i, impl_->now).p;
+}
+std::array<double, 3> Simulator::velocity_of(int i) const {
+    return impl_->motion_at(i, impl_->now).v;
+}
+std::uint8_t Simulator::species_of(int i) const {
+    return impl_->particles[i].species;
+}
 
 EngineState Simulator::checkpoint() {
     impl_->rebase();

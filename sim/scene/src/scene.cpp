@@ -13,10 +13,10 @@ Container read_container(SceneReader& r) {
     c.hole_center_y = r.number("container.hole_center_y", 0.5 * c.depth);
     c.hole_center_z = r.number("container.hole_center_z", c.hole_center_z);
     if (c.hole_y_min() < 0 || c.hole_y_max() > c.depth)
-        throw r.error("container.hole_width",
-                      "the hole (y from " + std::to_string(c.hole_y_min()) + " to " +
-                          std::to_string(c.hole_y_max()) + ") must lie within the wall, y in [0, " +
-                          std::to_string(c.depth) + "]");
+        throw r.error("container.hole_width", "the hole (y from " + std::to_string(c.hole_y_min()) +
+                                                  " to " + std::to_string(c.hole_y_max()) +
+                                                  ") must lie within the wall, y in [0, " +
+                                                  std::to_string(c.depth) + "]");
     if (c.hole_z_min() < 0 || c.hole_z_max() > c.height)
         throw r.error("container.hole_height",
                       "the hole (z from " + std::to_string(c.hole_z_min()) + " to " +
@@ -42,8 +42,8 @@ Drive read_drive(SceneReader& r) {
              : kind == "thermal" ? DriveKind::Thermal
                                  : DriveKind::ZeroAmplitude;
     d.vb = r.number("drive.vb", d.vb, non_negative());
-    d.amplitude = r.number("drive.amplitude", d.kind == DriveKind::SawTooth ? 0.1 : 0.0,
-                           non_negative());
+    d.amplitude =
+        r.number("drive.amplitude", d.kind == DriveKind::SawTooth ? 0.1 : 0.0, non_negative());
     d.temperature = r.number("drive.temperature", d.temperature, positive());
     if (d.kind == DriveKind::SawTooth && (d.amplitude <= 0 || d.vb <= 0))
         throw r.error("drive.amplitude",
@@ -65,8 +65,8 @@ InitialState read_initial(SceneReader& r, const System& system) {
     s.left_fraction[kSmall] = r.number("initial.small_left_fraction", 0.5, unit_interval());
     s.left_fraction[kLarge] = r.number("initial.large_left_fraction", 0.5, unit_interval());
     s.temperature = r.number("initial.temperature", 1.0, non_negative());
-    s.fill_height = r.number("initial.fill_height", 0.0,
-                             {0.0, system.container.height, false, false});
+    s.fill_height =
+        r.number("initial.fill_height", 0.0, {0.0, system.container.height, false, false});
     s.seed = static_cast<std::uint64_t>(r.integer("initial.seed", 1, 0, 1L << 62));
     return s;
 }
@@ -104,7 +104,8 @@ Scene read_scene(SceneReader& r) {
     const double largest = 2.0 * scene.system.max_radius();
     if (scene.engine.cell_size != 0 && scene.engine.cell_size < largest)
         throw r.error("engine.cell_size", "must be 0 (automatic) or at least the largest "
-                                          "contact distance " + std::to_string(largest));
+                                          "contact distance " +
+                                              std::to_string(largest));
     const Container& c = scene.system.container;
     if (largest >= c.hole_width || largest >= c.hole_height)
         throw r.error("large.radius", "spheres of diameter " + std::to_string(largest) +

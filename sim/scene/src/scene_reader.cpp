@@ -42,13 +42,20 @@ namespace {
 
 std::string type_name(const toml::node& node) {
     switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date or time";
+    case toml::node_type::string:
+        return "a string";
+    case toml::node_type::integer:
+        return "an integer";
+    case toml::node_type::floating_point:
+        return "a number";
+    case toml::node_type::boolean:
+        return "a boolean";
+    case toml::node_type::array:
+        return "an array";
+    case toml::node_type::table:
+        return "a table";
+    default:
+        return "a date or time";
     }
 }
 
@@ -85,8 +92,8 @@ void apply_override(toml::table& root, const std::string& assignment) {
 void collect_leaf_keys(const toml::table& table, const std::string& prefix,
                        std::vector<std::string>& out) {
     for (const auto& [key, node] : table) {
-        const std::string path = prefix.empty() ? std::string(key.str())
-                                                : prefix + "." + std::string(key.str());
+        const std::string path =
+            prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
         if (const auto* sub = node.as_table())
             collect_leaf_keys(*sub, path, out);
         else
@@ -104,10 +111,11 @@ SceneReader::SceneReader(const std::string& text, std::string source,
     } catch (const toml::parse_error& e) {
         const auto& where = e.source().begin;
         throw InputError(source_ + ":" + std::to_string(where.line) + ":" +
-                         std::to_string(where.column) + ": not valid TOML: " +
-                         std::string(e.description()));
+                         std::to_string(where.column) +
+                         ": not valid TOML: " + std::string(e.description()));
     }
-    for (const auto& assignment : overrides) apply_override(impl_->table, assignment);
+    for (const auto& assignment : overrides)
+        apply_override(impl_->table, assignment);
 }
 
 SceneReader SceneReader::from_file(const std::string& path,
@@ -136,8 +144,8 @@ double SceneReader::number(const std::string& key, double fallback, const Range&
     const auto node = impl_->table.at_path(key);
     if (!node) return fallback;
     if (!node.is_number())
-        throw error(key, "expected a number " + allowed.describe() + ", got " +
-                             type_name(*node.node()));
+        throw error(key,
+                    "expected a number " + allowed.describe() + ", got " + type_name(*node.node()));
     const double value = node.value<double>().value();
     if (!allowed.contains(value))
         throw error(key, "value " + node.value<std::string>().value_or(std::to_string(value)) +
@@ -182,7 +190,8 @@ std::string SceneReader::text(const std::string& key, const std::string& fallbac
     for (const auto& option : allowed)
         if (option == value) return value;
     std::string list;
-    for (const auto& option : allowed) list += (list.empty() ? "" : ", ") + option;
+    for (const auto& option : allowed)
+        list += (list.empty() ? "" : ", ") + option;
     throw error(key, "'" + value + "' is not one of: " + list);
 }
 
@@ -199,14 +208,16 @@ std::vector<double> SceneReader::numbers(const std::string& key, const Range& al
             throw error(key, "expected an array of numbers, found " + type_name(element));
         const double value = element.value<double>().value();
         if (!allowed.contains(value))
-            throw error(key, "element " + std::to_string(value) +
-                                 " is outside the allowed range " + allowed.describe());
+            throw error(key, "element " + std::to_string(value) + " is outside the allowed range " +
+                                 allowed.describe());
         values.push_back(value);
     }
     return values;
 }
 
-void SceneReader::skip(const std::string& table) { impl_->skipped_tables.insert(table); }
+void SceneReader::skip(const std::string& table) {
+    impl_->skipped_tables.insert(table);
+}
 
 void SceneReader::finish() const {
     std::vector<std::string> keys;

@@ -72,9 +72,8 @@ class Simulator {
     Simulator(const System& system, const EngineOptions& options, const EngineState& state);
     // A given state (tests, tools): positions/velocities as given, time 0.
     static Simulator from_particles(const System& system, const EngineOptions& options,
-                                    std::vector<std::uint8_t> species,
-                                    std::vector<double> position, std::vector<double> velocity,
-                                    std::uint64_t seed = 1);
+                                    std::vector<std::uint8_t> species, std::vector<double> position,
+                                    std::vector<double> velocity, std::uint64_t seed = 1);
     Simulator(Simulator&&) noexcept;
     Simulator& operator=(Simulator&&) noexcept;
     ~Simulator();
@@ -108,7 +107,7 @@ class Simulator {
         EventType type;
         int a, b; // b = -1 for walls
         double time;
-        double restitution; // coefficient applied (1 under the TC rule)
+        double restitution;           // coefficient applied (1 under the TC rule)
         std::array<double, 3> normal; // unit, from b (or the wall) towards a
         std::array<double, 3> va_before, va_after, vb_before, vb_after;
     };

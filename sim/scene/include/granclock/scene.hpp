@@ -10,12 +10,12 @@ namespace granclock {
 
 // What a run computes and stores. An interval of 0 means "not asked for".
 struct Outputs {
-    double duration = 2000.0;          // simulated time, in sqrt(r1/g)
-    double count_interval = 1.0;       // sampling of N_{i,l}, N_{i,r}
-    double frame_interval = 0.0;       // positions of all spheres
-    double energy_interval = 0.0;      // total energy samples
-    double checkpoint_interval = 0.0;  // full state (always one at the end)
-    std::string file;                  // run file; empty: out/<name>.h5
+    double duration = 2000.0;         // simulated time, in sqrt(r1/g)
+    double count_interval = 1.0;      // sampling of N_{i,l}, N_{i,r}
+    double frame_interval = 0.0;      // positions of all spheres
+    double energy_interval = 0.0;     // total energy samples
+    double checkpoint_interval = 0.0; // full state (always one at the end)
+    std::string file;                 // run file; empty: out/<name>.h5
 };
 
 struct EngineOptions {

@@ -21,9 +21,15 @@ struct Range {
     bool contains(double v) const;
 };
 
-inline Range positive() { return {0.0, 1e300, true, false}; }
-inline Range non_negative() { return {0.0, 1e300, false, false}; }
-inline Range unit_interval() { return {0.0, 1.0, false, false}; }
+inline Range positive() {
+    return {0.0, 1e300, true, false};
+}
+inline Range non_negative() {
+    return {0.0, 1e300, false, false};
+}
+inline Range unit_interval() {
+    return {0.0, 1.0, false, false};
+}
 
 class SceneReader {
   public:
