@@ -9,10 +9,12 @@ granclock_add_test(test_render_math
   SOURCES test_camera.cpp test_colours.cpp test_period.cpp test_png.cpp
   LIBS granclock_render LABELS unit)
 
-# Through OSMesa (llvmpipe): pictures, determinism, golden frames, check-frame.
+# Through OSMesa (llvmpipe): pictures, determinism, golden frames, check-frame. Not
+# "unit": they pass under ASan/UBSan, but LeakSanitizer reports the caches that
+# libOSMesa and fontconfig never free (no frame of ours in those reports).
 granclock_add_test(test_render_gl
   SOURCES test_renderer.cpp test_frame_check.cpp test_golden.cpp
-  LIBS granclock_golden_frames LABELS unit render)
+  LIBS granclock_golden_frames LABELS render)
 
 add_executable(render_golden render_golden.cpp)
 target_link_libraries(render_golden PRIVATE granclock_golden_frames)
