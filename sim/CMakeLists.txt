@@ -4,3 +4,4 @@ add_subdirectory(scene)    # TOML scenes -> System, with key checking and --set 
 add_subdirectory(engine)   # the event-driven simulator
 add_subdirectory(runfile)  # HDF5 run files: parameters, counts, frames, checkpoints
 add_subdirectory(flux)     # the paper's flux model (ODEs) beside the simulator
+add_subdirectory(interrupt) # Ctrl-C as a request for a clean stop (runs and movies)

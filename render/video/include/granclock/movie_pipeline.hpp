@@ -3,6 +3,7 @@
 // one encoder thread writes the images in frame order.
 #pragma once
 
+#include "granclock/interrupt.hpp"
 #include "granclock/movie_frame.hpp"
 #include "granclock/video.hpp"
 
@@ -17,6 +18,7 @@ struct FrameJob {
     long index = 0; // set by push(): 0, 1, 2, ...
     double time = 0;
     std::vector<float> positions; // x y z per sphere, as Simulator::positions gives them
+    double floor_height = 0;
     CountSeries series;           // the counts up to `time`
     Caption caption;
 };
@@ -50,16 +52,5 @@ class MoviePipeline {
     std::unique_ptr<Impl> impl_;
 };
 
-// Ctrl-C: while an InterruptGuard lives, SIGINT and SIGTERM only set a flag that the
-// simulation loop polls with interrupted(), so that the run stops and the movie is
-// finished properly. A second signal ends the process as usual.
-class InterruptGuard {
-  public:
-    InterruptGuard();
-    ~InterruptGuard();
-    InterruptGuard(const InterruptGuard&) = delete;
-    InterruptGuard& operator=(const InterruptGuard&) = delete;
-};
-bool interrupted();
 
 } // namespace granclock

@@ -1,0 +1,78 @@
+#include "movie_recorder.hpp"
+
+namespace granclock::cli {
+namespace {
+
+// One per worker thread: its own GL context, composer and image buffers.
+FrameRendererFactory worker_factory(const MovieSettings& settings, render::RenderOptions view,
+                                    const Scene& scene, const std::vector<std::uint8_t>& species) {
+    LayoutOptions layout{settings.encoder.width, settings.encoder.height, 0.42,
+                         settings.orbit_panel,   settings.plot_window,    scene.outputs.duration};
+    const MovieLayout placement = movie_layout(layout);
+    view.width = static_cast<int>(placement.view.width);
+    view.height = static_cast<int>(placement.view.height);
+    const Container container = scene.system.container;
+    const std::array<double, 2> radius{scene.system.species[kSmall].radius,
+                                       scene.system.species[kLarge].radius};
+    return [=, &species]() -> FrameRenderer {
+        auto renderer = std::make_shared<render::Renderer>();
+        auto composer = std::make_shared<MovieFrameComposer>(layout);
+        auto picture = std::make_shared<Image>();
+        return [=, &species](const FrameJob& job) -> const Image& {
+            render::FrameView frame;
+            frame.container = &container;
+            frame.positions = job.positions;
+            frame.species = species;
+            frame.radius = radius;
+            frame.floor_height = job.floor_height;
+            renderer->draw(frame, view, *picture);
+            return composer->compose(*picture, job.series, job.time, job.caption);
+        };
+    };
+}
+
+} // namespace
+
+MovieRecorder::MovieRecorder(const MovieSettings& settings, const render::RenderOptions& view,
+                             const Scene& scene, const std::vector<std::uint8_t>& species)
+    : settings_(settings) {
+    const System& s = scene.system;
+    caption_.vb = s.drive.vb;
+    caption_.particles = s.particle_count();
+    caption_.psi = s.species[kLarge].count > 0
+                       ? static_cast<double>(s.species[kSmall].count) / s.species[kLarge].count
+                       : 0;
+    writer_ = std::make_unique<MovieWriter>(settings.file, settings.encoder);
+    pipeline_ =
+        std::make_unique<MoviePipeline>(*writer_, worker_factory(settings, view, scene, species));
+}
+
+MovieRecorder::~MovieRecorder() = default;
+
+void MovieRecorder::on_counts(const Counts& c) {
+    series_.append_counts(c.time, c.left, c.right);
+}
+
+double MovieRecorder::next_time() const {
+    return next_index_ * settings_.frame_interval;
+}
+
+void MovieRecorder::add(double time, std::vector<float> positions, double floor_height) {
+    FrameJob job;
+    job.time = time;
+    job.positions = std::move(positions);
+    job.floor_height = floor_height;
+    job.series = series_;
+    job.caption = caption_;
+    job.caption.time = time;
+    pipeline_->push(std::move(job));
+    while (next_time() <= time)
+        ++next_index_;
+}
+
+std::string MovieRecorder::finish() {
+    pipeline_->finish();
+    return settings_.file;
+}
+
+} // namespace granclock::cli

@@ -1,0 +1,38 @@
+// Films frames (live from a run or from a stored one): the 3D view and the count plot
+// side by side, rendered and encoded on worker threads while frames keep coming.
+#pragma once
+
+#include "granclock/movie_pipeline.hpp"
+#include "granclock/render.hpp"
+#include "granclock/runfile.hpp"
+#include "granclock/video.hpp"
+
+#include <memory>
+#include <string>
+
+namespace granclock::cli {
+
+class MovieRecorder {
+  public:
+    // `species` lives as long as the recorder (the workers read it).
+    MovieRecorder(const MovieSettings& settings, const render::RenderOptions& view,
+                  const Scene& scene, const std::vector<std::uint8_t>& species);
+    ~MovieRecorder();
+
+    void on_counts(const Counts& counts);
+    // The next simulated time a frame is due, and adding that frame.
+    double next_time() const;
+    void add(double time, std::vector<float> positions, double floor_height);
+    // Flushes the encoder and renames the file; returns its path.
+    std::string finish();
+
+  private:
+    MovieSettings settings_;
+    Caption caption_;
+    CountSeries series_;
+    long next_index_ = 0;
+    std::unique_ptr<MovieWriter> writer_;
+    std::unique_ptr<MoviePipeline> pipeline_;
+};
+
+} // namespace granclock::cli

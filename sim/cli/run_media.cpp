@@ -1,0 +1,94 @@
+// Pictures during a run: stills at the times a scene names, and a live movie.
+#include "run_media.hpp"
+
+#include "movie_recorder.hpp"
+
+#include "granclock/render_scene.hpp"
+
+#include <algorithm>
+
+namespace granclock::cli {
+namespace {
+
+class PictureMedia final : public RunMedia {
+  public:
+    PictureMedia(SceneReader& reader, const Scene& scene, const MediaFlags& flags)
+        : scene_(scene), stills_(render::read_stills(reader)) {
+        MovieSettings movie = read_movie_settings(reader, "media/" + scene.name + ".mp4");
+        if (!flags.movie_file.empty()) {
+            MovieOverrides overrides;
+            overrides.file = flags.movie_file;
+            apply_overrides(movie, overrides);
+            movie.enabled = true;
+        }
+        movie_settings_ = movie;
+        next_still_ = std::upper_bound(stills_.times.begin(), stills_.times.end(), -1.0) -
+                      stills_.times.begin();
+    }
+
+    double next_time() const override {
+        double t =
+            next_still_ < stills_.times.size() ? stills_.times[next_still_] : RunMedia::next_time();
+        if (recorder_) t = std::min(t, recorder_->next_time());
+        return t;
+    }
+
+    void start(const Simulator& sim) override {
+        for (int i = 0; i < sim.particle_count(); ++i)
+            species_.push_back(sim.species_of(i));
+        if (movie_settings_.enabled)
+            recorder_ =
+                std::make_unique<MovieRecorder>(movie_settings_, stills_.options, scene_, species_);
+        // A resumed run films and draws only what lies ahead.
+        while (next_still_ < stills_.times.size() && stills_.times[next_still_] < sim.time())
+            ++next_still_;
+    }
+
+    void on_counts(const Counts& c) override {
+        if (recorder_) recorder_->on_counts(c);
+    }
+
+    void capture(const Simulator& sim) override {
+        std::vector<float> positions;
+        sim.positions(positions);
+        if (recorder_ && recorder_->next_time() <= sim.time())
+            recorder_->add(sim.time(), positions, sim.floor_height());
+        while (next_still_ < stills_.times.size() && stills_.times[next_still_] <= sim.time()) {
+            render::FrameView frame;
+            frame.container = &scene_.system.container;
+            frame.positions = positions;
+            frame.species = species_;
+            frame.radius = {scene_.system.species[kSmall].radius,
+                            scene_.system.species[kLarge].radius};
+            frame.floor_height = sim.floor_height();
+            const std::string path = stills_.path_for(scene_.name, sim.time());
+            render::write_still(renderer_, frame, stills_.options, path);
+            written_.push_back(path);
+            ++next_still_;
+        }
+    }
+
+    std::vector<std::string> finish() override {
+        if (recorder_) written_.push_back(recorder_->finish()), recorder_.reset();
+        return written_;
+    }
+
+  private:
+    Scene scene_;
+    render::Stills stills_;
+    MovieSettings movie_settings_;
+    std::size_t next_still_ = 0;
+    std::vector<std::uint8_t> species_;
+    render::Renderer renderer_; // no GL context until the first still
+    std::unique_ptr<MovieRecorder> recorder_;
+    std::vector<std::string> written_;
+};
+
+} // namespace
+
+std::unique_ptr<RunMedia> make_run_media(SceneReader& reader, const Scene& scene,
+                                         const MediaFlags& flags) {
+    return std::make_unique<PictureMedia>(reader, scene, flags);
+}
+
+} // namespace granclock::cli

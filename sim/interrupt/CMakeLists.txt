@@ -1,0 +1,3 @@
+add_library(granclock_interrupt src/interrupt.cpp)
+target_include_directories(granclock_interrupt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+granclock_warnings(granclock_interrupt)
