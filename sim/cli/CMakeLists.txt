@@ -2,7 +2,7 @@
 find_package(CLI11 REQUIRED)
 set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp)
 if(GRANCLOCK_WITH_RENDER)
-  list(APPEND cli_sources cmd_render.cpp run_media.cpp movie_recorder.cpp)
+  list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp run_media.cpp movie_recorder.cpp)
 else()
   list(APPEND cli_sources run_media_none.cpp)
 endif()

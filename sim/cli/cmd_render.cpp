@@ -1,8 +1,11 @@
-// granclock render / check-frame: frames of a run file drawn off-screen (OSMesa).
+// granclock render / check-frame: frames of a run file drawn off-screen (OSMesa), and
+// the movie of a stored run with the layout of live movies.
 #include "commands.hpp"
+#include "movie_recorder.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/frame_check.hpp"
+#include "granclock/interrupt.hpp"
 #include "granclock/period.hpp"
 #include "granclock/png.hpp"
 #include "granclock/render_scene.hpp"
@@ -12,6 +15,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
+
+#include <unistd.h>
 
 namespace granclock::cli {
 namespace {
@@ -33,6 +39,9 @@ struct RenderArgs : DrawArgs {
     double from = 0, to = 0;
     bool has_from = false, has_to = false;
     std::string out;
+    // --movie and the flags that override the run's [movie] keys
+    MovieOverrides movie;
+    bool orbit = false;
 };
 
 struct CheckArgs : DrawArgs {
@@ -188,9 +197,64 @@ std::vector<double> strip_times(const RunFrames& frames, const RenderArgs& args)
     return render::one_period_times(t, n1l, args.strip);
 }
 
+// The run's [movie] keys, the flags on top; every stored frame is a movie frame.
+MovieSettings movie_settings_for(const RunReader& run, const RenderArgs& args) {
+    SceneReader reader(run.header().scene_text, args.run_file + " (scene)", args.sets);
+    MovieSettings settings =
+        read_movie_settings(reader, "media/" + run.header().scene.name + ".mp4");
+    MovieOverrides overrides = args.movie;
+    if (!args.size.empty()) std::tie(overrides.width, overrides.height) = parse_size(args.size);
+    if (args.orbit) overrides.orbit_panel = true;
+    overrides.frame_interval = run.header().scene.outputs.frame_interval;
+    apply_overrides(settings, overrides);
+    settings.enabled = true;
+    return settings;
+}
+
+// Progress on a terminal: one line rewritten in place.
+void show_progress(std::size_t done, std::size_t total) {
+    if (!isatty(STDERR_FILENO)) return;
+    std::fprintf(stderr, "\rframe %zu / %zu", done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+}
+
+int movie_command(const RenderArgs& args) {
+    if (!args.still.empty() || args.strip != 0 || !args.out.empty())
+        throw InputError("render: --movie writes its own file; give no --still, --strip or --out");
+    RunFrames frames(args.run_file);
+    const RunReader& run = frames.run();
+    const MovieSettings settings = movie_settings_for(run, args);
+    const render::RenderOptions view = options_for(run, args);
+    const std::vector<Counts> counts = run.counts();
+    const auto& times = frames.times();
+    const InterruptGuard interrupt_guard;
+    MovieRecorder recorder(settings, view, run.header().scene, run.header().species);
+    std::size_t next_count = 0;
+    std::size_t k = 0;
+    for (; k < times.size() && !interrupted(); ++k) {
+        // The count plot of frame k shows every sample up to its time.
+        while (next_count < counts.size() && counts[next_count].time <= times[k])
+            recorder.on_counts(counts[next_count++]);
+        FrameData frame = run.frame(k);
+        recorder.add(frame.time, std::move(frame.positions), frame.floor_height);
+        show_progress(k + 1, times.size());
+    }
+    const std::string path = recorder.finish();
+    if (interrupted()) {
+        std::fprintf(stderr, "\ngranclock: interrupted; %s holds the first %zu frames\n",
+                     path.c_str(), k);
+        return 1;
+    }
+    std::printf("wrote %s (%zu frames, %g fps)\n", path.c_str(), times.size(),
+                settings.encoder.fps);
+    return 0;
+}
+
 int render_command(const RenderArgs& args) {
+    if (args.movie.file) return movie_command(args);
     if (args.still.empty() == (args.strip == 0))
-        throw InputError("render: give one of --still or --strip");
+        throw InputError("render: give one of --still, --strip or --movie");
+    if (args.out.empty()) throw InputError("render: --still and --strip need --out FILE.png");
     RunFrames frames(args.run_file);
     const render::RenderOptions options = options_for(frames.run(), args);
     frames.estimate_speeds(options);
@@ -255,7 +319,18 @@ void register_render(CLI::App& app, Command& chosen) {
         ->each([render_args](const std::string&) { render_args->has_from = true; });
     render->add_option("--to", render_args->to, "strip: the span of the N panels ends here")
         ->each([render_args](const std::string&) { render_args->has_to = true; });
-    render->add_option("--out", render_args->out, "PNG file to write")->required();
+    render->add_option("--out", render_args->out, "PNG file to write (--still, --strip)");
+    MovieOverrides& movie = render_args->movie;
+    render->add_option("--movie", movie.file,
+                       "film every stored frame into this file (.mp4, .webm, .mkv); --size is "
+                       "then the movie's size");
+    render->add_option("--codec", movie.codec, "movie: libx264, libsvtav1, libvpx-vp9 or ffv1");
+    render->add_option("--crf", movie.crf, "movie: quality, lower is better");
+    render->add_option("--preset", movie.preset, "movie: encoder speed preset");
+    render->add_option("--fps", movie.fps, "movie: frames per second");
+    render->add_option("--plot-window", movie.plot_window,
+                       "movie: time span of the count plot (0: the whole run)");
+    render->add_flag("--orbit", render_args->orbit, "movie: add the n_1r-n_2r orbit panel");
     render->callback([&chosen, render_args] {
         chosen = [render_args] { return render_command(*render_args); };
     });

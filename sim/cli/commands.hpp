@@ -14,6 +14,7 @@ void register_run(CLI::App& app, Command& chosen);
 void register_model(CLI::App& app, Command& chosen);
 #ifdef GRANCLOCK_WITH_RENDER
 void register_render(CLI::App& app, Command& chosen); // render, check-frame
+void register_plot(CLI::App& app, Command& chosen);
 #endif
 
 // The work `granclock` does with no arguments: run the embedded default scene.

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     cli::register_model(app, chosen);
 #ifdef GRANCLOCK_WITH_RENDER
     cli::register_render(app, chosen);
+    cli::register_plot(app, chosen);
 #endif
     try {
         app.parse(argc, argv);

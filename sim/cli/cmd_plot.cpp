@@ -1,0 +1,238 @@
+// granclock plot: the paper's figures as PDF, SVG or PNG files (docs/plots.md).
+//   plot RUN.h5 --counts F [--orbit F]                 Fig. 2 and Fig. 4(b) of a run
+//   plot --model SCENE --flow F [--counts F] [--orbit F]  Fig. 3 and Fig. 2(b) of the model
+#include "commands.hpp"
+
+#include "granclock/errors.hpp"
+#include "granclock/flux_io.hpp"
+#include "granclock/plot.hpp"
+#include "granclock/runfile.hpp"
+#include "granclock/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <optional>
+
+namespace granclock::cli {
+namespace {
+
+struct PlotArgs {
+    std::string run_file;
+    std::string model_scene;
+    std::vector<std::string> sets;
+    std::optional<double> D, vb;
+    std::string counts, orbit, flow; // output files
+    std::optional<double> from, to;
+};
+
+// ---- Conversions from the simulator's and the model's data to the plots' ---------------
+
+CountSeries series_of(const std::vector<Counts>& counts) {
+    CountSeries series;
+    for (const Counts& c : counts)
+        series.append_counts(c.time, c.left, c.right);
+    return series;
+}
+
+// The model's state is (n_1l, n_2l); the right fractions are their complements.
+CountSeries series_of(const flux::Trajectory& trajectory) {
+    CountSeries series;
+    for (std::size_t k = 0; k < trajectory.time.size(); ++k) {
+        const auto [n1l, n2l] = trajectory.n[k];
+        series.append_fractions(trajectory.time[k], {n1l, 1 - n1l, n2l, 1 - n2l});
+    }
+    return series;
+}
+
+Point right_fractions(const flux::State& left) {
+    return {1 - left[0], 1 - left[1]};
+}
+
+// The model samples a nullcline as scattered points (roots along rows and columns of a
+// grid); the plot draws lines. Points are chained to their nearest neighbour, and a new
+// line starts where the nearest one is farther than `max_gap` (a separate branch).
+std::vector<Polyline> chain_points(const std::vector<flux::State>& points, double max_gap) {
+    std::vector<bool> used(points.size(), false);
+    const auto nearest = [&](const Point& from) {
+        std::size_t best = points.size();
+        double best_distance = max_gap;
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const double d = std::hypot(points[k][0] - from.x, points[k][1] - from.y);
+            if (!used[k] && d <= best_distance) best = k, best_distance = d;
+        }
+        return best;
+    };
+    std::vector<Polyline> lines;
+    for (std::size_t seed = 0; seed < points.size(); ++seed) {
+        if (used[seed]) continue;
+        used[seed] = true;
+        Polyline line{{points[seed][0], points[seed][1]}};
+        for (int end = 0; end < 2; ++end) { // grow one way, then the other
+            for (std::size_t k = nearest(line.back()); k < points.size();
+                 k = nearest(line.back())) {
+                used[k] = true;
+                line.push_back({points[k][0], points[k][1]});
+            }
+            std::reverse(line.begin(), line.end());
+        }
+        if (line.size() > 1) lines.push_back(std::move(line));
+    }
+    return lines;
+}
+
+// The fixed points as the paper labels them: O the symmetric one, A, B, ... the others.
+std::vector<FixedPoint> labelled(const std::vector<flux::FixedPoint>& fixed_points) {
+    std::vector<FixedPoint> out;
+    char next = 'A';
+    for (const flux::FixedPoint& fp : fixed_points)
+        out.push_back({right_fractions(fp.n), fp.symmetric() ? "O" : std::string(1, next++),
+                       flux::is_stable(fp.stability)});
+    return out;
+}
+
+FlowDiagram diagram_of(const flux::FlowDiagram& f, int nullcline_samples) {
+    FlowDiagram d;
+    for (std::size_t j = 0; j < f.axis.size(); ++j)
+        for (std::size_t i = 0; i < f.axis.size(); ++i) // dn_1r/dt = -dn_1l/dt
+            d.field.push_back({{f.axis[i], f.axis[j]}, {-f.dn1l_dt[j][i], f.dn2r_dt[j][i]}});
+    // Neighbouring roots lie about one sampling step apart; branches much farther.
+    const double gap = 4.0 / (nullcline_samples - 1);
+    d.small_nullcline = chain_points(f.small_nullcline, gap);
+    d.large_nullcline = chain_points(f.large_nullcline, gap);
+    for (const flux::Trajectory& t : f.trajectories) {
+        Polyline line;
+        for (const flux::State& n : t.n)
+            line.push_back(right_fractions(n));
+        d.trajectories.push_back(std::move(line));
+    }
+    d.fixed_points = labelled(f.fixed_points);
+    return d;
+}
+
+// ---- The command ----------------------------------------------------------------------
+
+// Samples inside [--from, --to]; the count plot's time axis spans the same window.
+struct Window {
+    double from = -std::numeric_limits<double>::infinity();
+    double to = std::numeric_limits<double>::infinity();
+
+    explicit Window(const PlotArgs& a) {
+        if (a.from) from = *a.from;
+        if (a.to) to = *a.to;
+        if (!(to > from)) throw InputError("plot: --to must be later than --from");
+    }
+    CountSeries cut(const CountSeries& all) const {
+        CountSeries out;
+        for (std::size_t k = 0; k < all.size(); ++k)
+            if (all.time[k] >= from && all.time[k] <= to)
+                out.append_fractions(all.time[k],
+                                     {all.n[0][k], all.n[1][k], all.n[2][k], all.n[3][k]});
+        if (out.size() < 2)
+            throw InputError("plot: fewer than two samples between --from and --to");
+        return out;
+    }
+    CountPlotOptions count_options(const std::string& title) const {
+        CountPlotOptions o;
+        if (std::isfinite(from)) o.t_min = from;
+        if (std::isfinite(to)) o.t_max = to;
+        if (o.t_max <= o.t_min) o.t_min = o.t_max = 0; // one side open: span the data
+        o.title = title;
+        return o;
+    }
+};
+
+void write_series_plots(const PlotArgs& a, const CountSeries& all, const std::string& title) {
+    const Window window(a);
+    const CountSeries series = window.cut(all);
+    if (!a.counts.empty()) {
+        save_count_plot(a.counts, series, window.count_options(title));
+        std::printf("wrote %s (%zu samples)\n", a.counts.c_str(), series.size());
+    }
+    if (!a.orbit.empty()) {
+        OrbitPlotOptions o;
+        o.title = title;
+        save_orbit(a.orbit, series, o);
+        std::printf("wrote %s\n", a.orbit.c_str());
+    }
+}
+
+std::string drive_title(double vb) {
+    char text[64];
+    std::snprintf(text, sizeof text, "<i>V</i><sub>b</sub> = %.3g", vb);
+    return text;
+}
+
+int plot_run(const PlotArgs& a) {
+    if (!a.flow.empty())
+        throw InputError("plot: --flow draws the flux model; use it with --model SCENE");
+    const RunReader run(a.run_file);
+    const auto counts = run.counts();
+    if (counts.size() < 2)
+        throw InputError(a.run_file + ": the run has fewer than two count samples "
+                                      "(set output.count_interval)");
+    write_series_plots(a, series_of(counts), drive_title(run.header().scene.system.drive.vb));
+    return 0;
+}
+
+int plot_model(const PlotArgs& a) {
+    SceneReader reader = SceneReader::from_file(a.model_scene, a.sets);
+    const Scene scene = read_scene(reader);
+    const flux::ModelSettings settings = flux::read_model_settings(reader);
+    for (const char* table : {"output", "engine", "camera", "colours", "movie", "stills"})
+        reader.skip(table);
+    reader.finish();
+    const flux::FluxModel model(flux::parameters_of(scene.system, a.D, a.vb));
+    char title[96];
+    std::snprintf(title, sizeof title, "flux model, <i>D</i> = %.4g", model.parameters().D);
+    if (!a.flow.empty()) {
+        FlowDiagram diagram =
+            diagram_of(flux::flow_diagram(model, settings), settings.nullcline_samples);
+        diagram.title = title;
+        save_flow_diagram(a.flow, diagram);
+        std::printf("wrote %s (%zu fixed points)\n", a.flow.c_str(), diagram.fixed_points.size());
+    }
+    if (!a.counts.empty() || !a.orbit.empty()) {
+        const auto run =
+            flux::find_attractor(model, flux::initial_state(scene.initial), settings.attractor);
+        write_series_plots(a, series_of(run.trajectory), title);
+    }
+    return 0;
+}
+
+int plot_command(const PlotArgs& a) {
+    if (a.run_file.empty() == a.model_scene.empty())
+        throw InputError("plot: give a RUN file or --model SCENE (one of them)");
+    if (a.counts.empty() && a.orbit.empty() && a.flow.empty())
+        throw InputError("plot: nothing to draw; give --counts, --orbit or --flow FILE");
+    if (!a.model_scene.empty()) return plot_model(a);
+    if (!a.sets.empty() || a.D || a.vb)
+        throw InputError("plot: --set, --D and --vb change the model; use them with --model");
+    return plot_run(a);
+}
+
+} // namespace
+
+void register_plot(CLI::App& app, Command& chosen) {
+    auto args = std::make_shared<PlotArgs>();
+    CLI::App* plot = app.add_subcommand(
+        "plot", "the paper's figures as PDF, SVG or PNG (by extension): count series (Fig. 2), "
+                "orbit (Fig. 4b) of a run or of the flux model, flow diagram (Fig. 3)");
+    plot->add_option("run", args->run_file, "run file (.h5) with counts");
+    plot->add_option("--model", args->model_scene,
+                     "draw the flux model of this scene (TOML) instead of a run");
+    plot->add_option("--set", args->sets, "model: override a scene key, e.g. drive.vb=0.8")
+        ->type_name("KEY=VALUE");
+    auto* d = plot->add_option("--D", args->D, "model: use this D (v_b follows from it)");
+    plot->add_option("--vb", args->vb, "model: use this V_b (units of sqrt(4 g r1))")->excludes(d);
+    plot->add_option("--counts", args->counts, "n_{i,sigma}(t) plot (Fig. 2)");
+    plot->add_option("--orbit", args->orbit, "the orbit in the n_1r-n_2r plane (Fig. 4b)");
+    plot->add_option("--flow", args->flow, "model: flow diagram (Fig. 3)");
+    plot->add_option("--from", args->from, "first time shown (counts, orbit)");
+    plot->add_option("--to", args->to, "last time shown (counts, orbit)");
+    plot->callback([&chosen, args] { chosen = [args] { return plot_command(*args); }; });
+}
+
+} // namespace granclock::cli
