@@ -1,47 +1,50 @@
-// The event calendar: one prediction per particle, kept in a tournament tree so that
-// the earliest is found in O(1) and a changed prediction costs O(log N).
+// The event calendar: one prediction time per particle, kept in a tournament tree so that
+// the earliest is found in O(1) and a changed prediction costs O(log N). Each node holds
+// its winner's time as well as its index: siblings then sit side by side in memory
+// (measured: a variant that kept the running winner in registers was slower).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 namespace granclock::detail {
 
 class Calendar {
   public:
-    // `times` holds one prediction time per particle; the calendar keeps a pointer to it.
-    void reset(const std::vector<double>* times) {
-        times_ = times;
-        const int n = static_cast<int>(times->size());
+    void reset(const std::vector<double>& times) {
+        const int n = static_cast<int>(times.size());
         leaves_ = 1;
         while (leaves_ < n)
             leaves_ *= 2;
+        time_.assign(2 * leaves_, std::numeric_limits<double>::infinity());
         winner_.assign(2 * leaves_, -1);
-        for (int i = 0; i < n; ++i)
+        for (int i = 0; i < n; ++i) {
+            time_[leaves_ + i] = times[i];
             winner_[leaves_ + i] = i;
+        }
         for (int node = leaves_ - 1; node >= 1; --node)
-            winner_[node] = earlier(node);
+            play(node);
     }
 
-    // Call after the prediction of `particle` changed.
-    void update(int particle) {
-        for (int node = (leaves_ + particle) >> 1; node >= 1; node >>= 1) {
-            const int best = earlier(node);
-            if (winner_[node] == best && best != particle) break; // nothing above changes
-            winner_[node] = best;
-        }
+    void update(int particle, double time) {
+        int node = leaves_ + particle;
+        time_[node] = time;
+        for (node >>= 1; node >= 1; node >>= 1)
+            play(node);
     }
 
     int earliest() const { return winner_[1]; }
+    double earliest_time() const { return time_[1]; }
 
   private:
-    int earlier(int node) const {
-        const int a = winner_[2 * node], b = winner_[2 * node + 1];
-        if (a < 0) return b;
-        if (b < 0) return a;
-        return (*times_)[b] < (*times_)[a] ? b : a;
+    // The earlier child wins; on a tie the left one, so that the order is reproducible.
+    void play(int node) {
+        const int child = 2 * node + (time_[2 * node + 1] < time_[2 * node] ? 1 : 0);
+        time_[node] = time_[child];
+        winner_[node] = winner_[child];
     }
 
-    const std::vector<double>* times_ = nullptr;
+    std::vector<double> time_;
     std::vector<int> winner_;
     int leaves_ = 1;
 };

@@ -82,6 +82,15 @@ enum CellFlag : std::uint8_t {
     kNearRim = 128, // the hole's edges and corners
 };
 
+// The earliest of the contacts offered to it, with its time from now.
+struct Candidate {
+    double tau = kNever;
+    Prediction what;
+    void offer(double t, const Prediction& p) {
+        if (t < tau) tau = t, what = p;
+    }
+};
+
 double dot(const Vec3& a, const Vec3& b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -95,6 +104,8 @@ struct Simulator::Impl {
     std::vector<Particle> particles;
     std::vector<Prediction> predictions;
     std::vector<double> prediction_time;
+    std::vector<Prediction> other_prediction; // earliest wall or pair contact, kept for
+    std::vector<double> other_time;           // the update after a cell crossing
     detail::Calendar calendar;
     std::mt19937_64 rng;
     EventStats stats;
@@ -241,28 +252,24 @@ struct Simulator::Impl {
     // ---- predictions -------------------------------------------------------------------
 
     // Leaving the cell through one of its six faces.
-    void predict_cell_crossing(const detail::Motion& m, int cell, double& best,
-                               Prediction& out) const {
+    Candidate cell_crossing(const detail::Motion& m, int cell) const {
         const auto ic = cell_coords(cell);
+        Candidate best;
         for (int d = 0; d < 2; ++d) {
-            if (m.v[d] > 0 && ic[d] < cells[d] - 1) {
-                const double tau =
-                    detail::time_to_reach(m.p[d], m.v[d], (ic[d] + 1) * cell_width[d]);
-                if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 2 * d + 1};
-            } else if (m.v[d] < 0 && ic[d] > 0) {
-                const double tau = detail::time_to_reach(m.p[d], m.v[d], ic[d] * cell_width[d]);
-                if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 2 * d};
-            }
+            if (m.v[d] > 0 && ic[d] < cells[d] - 1)
+                best.offer(detail::time_to_reach(m.p[d], m.v[d], (ic[d] + 1) * cell_width[d]),
+                           {EventType::CellCrossing, -1, 0, 2 * d + 1});
+            else if (m.v[d] < 0 && ic[d] > 0)
+                best.offer(detail::time_to_reach(m.p[d], m.v[d], ic[d] * cell_width[d]),
+                           {EventType::CellCrossing, -1, 0, 2 * d});
         }
-        if (ic[2] < cells[2] - 1) {
-            const double tau =
-                detail::time_to_rise_to(m.p[2], m.v[2], m.g, (ic[2] + 1) * cell_width[2]);
-            if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 5};
-        }
-        if (ic[2] > 0) {
-            const double tau = detail::time_to_fall_to(m.p[2], m.v[2], m.g, ic[2] * cell_width[2]);
-            if (tau < best) best = tau, out = {EventType::CellCrossing, -1, 0, 4};
-        }
+        if (ic[2] < cells[2] - 1)
+            best.offer(detail::time_to_rise_to(m.p[2], m.v[2], m.g, (ic[2] + 1) * cell_width[2]),
+                       {EventType::CellCrossing, -1, 0, 5});
+        if (ic[2] > 0)
+            best.offer(detail::time_to_fall_to(m.p[2], m.v[2], m.g, ic[2] * cell_width[2]),
+                       {EventType::CellCrossing, -1, 0, 4});
+        return best;
     }
 
     double floor_contact(const detail::Motion& m, double r, double horizon) const {
@@ -299,63 +306,85 @@ struct Simulator::Impl {
         return gap / (-approach + std::sqrt(disc));
     }
 
-    void predict(int i) {
-        const Particle& p = particles[i];
-        const detail::Motion m = motion_at(i, now);
-        const double r = radius(i);
-        const std::uint8_t flags = cell_flags[p.cell];
-        double best = kNever;
-        Prediction next;
-        predict_cell_crossing(m, p.cell, best, next);
-
+    // The fixed parts reachable from the cell; searches that need a horizon stop at it.
+    void offer_walls(const detail::Motion& m, double r, std::uint8_t flags, double horizon,
+                     Candidate& best) const {
         if (flags & 15) {
             const auto wall = geometry.side_walls(m, r, flags & 15);
-            if (wall.tau < best) best = wall.tau, next = {EventType::SideWall, -1, 0, wall.which};
+            best.offer(wall.tau, {EventType::SideWall, -1, 0, wall.which});
         }
-        if (flags & kNearCeiling) {
-            const double tau = geometry.ceiling(m, r);
-            if (tau < best) best = tau, next = {EventType::Ceiling, -1, 0, 0};
-        }
-        if (flags & kNearFloor) {
-            const double tau = floor_contact(m, r, best);
-            if (tau < best) best = tau, next = {EventType::Floor, -1, 0, 0};
-        }
+        if (flags & kNearCeiling)
+            best.offer(geometry.ceiling(m, r), {EventType::Ceiling, -1, 0, 0});
+        if (flags & kNearFloor)
+            best.offer(floor_contact(m, r, std::min(horizon, best.tau)),
+                       {EventType::Floor, -1, 0, 0});
         if (flags & kNearDivider) {
-            const auto part = geometry.divider(m, r, best, (flags & kNearRim) != 0);
-            if (part.tau < best) best = part.tau, next = {part.type, -1, 0, part.which};
+            const auto part =
+                geometry.divider(m, r, std::min(horizon, best.tau), (flags & kNearRim) != 0);
+            best.offer(part.tau, {part.type, -1, 0, part.which});
         }
-        predict_pairs(i, m, r, best, next);
-
-        predictions[i] = next;
-        prediction_time[i] = now + best;
     }
 
-    void predict_pairs(int i, const detail::Motion& m, double r, double& best,
-                       Prediction& next) const {
+    // Pairs with the spheres in the cells whose offsets from i's cell lie in [lo, hi].
+    void offer_pairs(int i, const detail::Motion& m, double r, std::array<int, 3> lo,
+                     std::array<int, 3> hi, Candidate& best) const {
         const auto ic = cell_coords(particles[i].cell);
-        for (int dz = -1; dz <= 1; ++dz) {
-            const int z = ic[2] + dz;
-            if (z < 0 || z >= cells[2]) continue;
-            for (int dy = -1; dy <= 1; ++dy) {
-                const int y = ic[1] + dy;
-                if (y < 0 || y >= cells[1]) continue;
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int x = ic[0] + dx;
-                    if (x < 0 || x >= cells[0]) continue;
+        for (int d = 0; d < 3; ++d) {
+            lo[d] = std::max(ic[d] + lo[d], 0);
+            hi[d] = std::min(ic[d] + hi[d], cells[d] - 1);
+        }
+        for (int z = lo[2]; z <= hi[2]; ++z)
+            for (int y = lo[1]; y <= hi[1]; ++y)
+                for (int x = lo[0]; x <= hi[0]; ++x)
                     for (int j = cell_head[cell_index(x, y, z)]; j >= 0; j = particles[j].next) {
                         if (j == i) continue;
-                        const double tau = pair_contact(m, motion_at(j, now), r + radius(j));
-                        if (tau < best)
-                            best = tau, next = {EventType::Pair, j, particles[j].version, 0};
+                        best.offer(pair_contact(m, motion_at(j, now), r + radius(j)),
+                                   {EventType::Pair, j, particles[j].version, 0});
                     }
-                }
-            }
-        }
+    }
+
+    // The next event of i, from scratch: its cell crossing, and the earliest of every
+    // wall and pair contact, which is also kept for the cheaper update after a crossing.
+    void predict(int i) {
+        const detail::Motion m = motion_at(i, now);
+        const double r = radius(i);
+        const Candidate crossing = cell_crossing(m, particles[i].cell);
+        Candidate other;
+        offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other);
+        offer_pairs(i, m, r, {-1, -1, -1}, {1, 1, 1}, other);
+        store(i, crossing, other);
+    }
+
+    // After i crossed into a new cell through `face` (its velocity unchanged), only the
+    // cells that just came into reach hold new partners; the earliest contact with the
+    // others is still the kept one, unless its partner has moved on since.
+    void predict_after_crossing(int i, int face) {
+        const Prediction& kept = other_prediction[i];
+        if (kept.type == EventType::Pair && particles[kept.partner].version != kept.partner_version)
+            return predict(i);
+        const detail::Motion m = motion_at(i, now);
+        const double r = radius(i);
+        const Candidate crossing = cell_crossing(m, particles[i].cell);
+        Candidate other{other_time[i] - now, kept};
+        offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other);
+        std::array<int, 3> lo{-1, -1, -1}, hi{1, 1, 1};
+        const int axis = face / 2;
+        (face % 2 ? lo : hi)[axis] = (face % 2) ? 1 : -1; // the far slab only
+        offer_pairs(i, m, r, lo, hi, other);
+        store(i, crossing, other);
+    }
+
+    void store(int i, const Candidate& crossing, const Candidate& other) {
+        other_prediction[i] = other.what;
+        other_time[i] = now + other.tau;
+        const Candidate& next = crossing.tau < other.tau ? crossing : other;
+        predictions[i] = next.what;
+        prediction_time[i] = now + next.tau;
     }
 
     void reschedule(int i) {
         predict(i);
-        calendar.update(i);
+        calendar.update(i, prediction_time[i]);
     }
 
     // ---- collisions --------------------------------------------------------------------
@@ -458,7 +487,9 @@ struct Simulator::Impl {
             return;
         case EventType::CellCrossing:
             cross_cell(i, event.which);
-            break;
+            predict_after_crossing(i, event.which);
+            calendar.update(i, prediction_time[i]);
+            return;
         case EventType::SideWall:
             bring_to(i, now);
             collide_fixed(i, event.type, geometry.side_wall_normal(event.which));
@@ -491,7 +522,7 @@ struct Simulator::Impl {
     }
 
     void process_until(double t_local) {
-        while (prediction_time[calendar.earliest()] <= t_local) {
+        while (calendar.earliest_time() <= t_local) {
             process_next();
             guard_against_collapse();
         }
@@ -542,9 +573,11 @@ struct Simulator::Impl {
             cell_insert(static_cast<int>(i), cell_of_position(particles[i].x));
         predictions.assign(particles.size(), Prediction{});
         prediction_time.assign(particles.size(), kNever);
+        other_prediction.assign(particles.size(), Prediction{});
+        other_time.assign(particles.size(), kNever);
         for (std::size_t i = 0; i < particles.size(); ++i)
             predict(static_cast<int>(i));
-        calendar.reset(&prediction_time);
+        calendar.reset(prediction_time);
         events_at_check = stats.total() + stats.stale;
         time_at_check = origin;
     }
