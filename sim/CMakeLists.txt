@@ -5,3 +5,4 @@ add_subdirectory(engine)   # the event-driven simulator
 add_subdirectory(runfile)  # HDF5 run files: parameters, counts, frames, checkpoints
 add_subdirectory(flux)     # the paper's flux model (ODEs) beside the simulator
 add_subdirectory(interrupt) # Ctrl-C as a request for a clean stop (runs and movies)
+add_subdirectory(analysis)  # the state a count series shows (HOM, ASC, OSC, ...)

@@ -1,6 +1,7 @@
 # The one thin command-line program on top of the libraries.
 find_package(CLI11 REQUIRED)
-set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp)
+find_package(nlohmann_json REQUIRED)
+set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp)
 if(GRANCLOCK_WITH_RENDER)
   list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp run_media.cpp movie_recorder.cpp)
 else()
@@ -10,7 +11,8 @@ add_executable(granclock ${cli_sources})
 # The binary sits at build/granclock, where the README's first command runs it.
 set_target_properties(granclock PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(granclock PRIVATE granclock_engine granclock_scene granclock_runfile
-                                        granclock_flux granclock_interrupt CLI11::CLI11)
+                                        granclock_flux granclock_interrupt granclock_analysis
+                                        nlohmann_json::nlohmann_json CLI11::CLI11)
 if(GRANCLOCK_WITH_RENDER)
   target_compile_definitions(granclock PRIVATE GRANCLOCK_WITH_RENDER=1)
   target_link_libraries(granclock PRIVATE granclock_render granclock_video granclock_plot)

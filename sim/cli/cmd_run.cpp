@@ -1,4 +1,5 @@
 // granclock run: simulate a scene and write its run file (and, if asked, pictures).
+#include "analysis_report.hpp"
 #include "commands.hpp"
 #include "run_media.hpp"
 
@@ -80,6 +81,7 @@ class Progress {
 
 struct PreparedRun {
     RunHeader header;
+    std::vector<Counts> counts; // the series so far (for the state at the end)
     std::string path;
     std::optional<Simulator> sim;
     std::optional<RunWriter> writer;
@@ -116,12 +118,15 @@ PreparedRun prepare_resume(const RunFlags& flags) {
     const RunReader stored(flags.resume);
     if (!stored.has_checkpoint()) throw InputError(flags.resume + ": no checkpoint to resume from");
     run.header = stored.header();
+    const EngineState state = stored.checkpoint();
+    for (const Counts& c : stored.counts())
+        if (c.time <= state.time) run.counts.push_back(c);
     SceneReader reader(run.header.scene_text, flags.resume);
     read_scene(reader);
     run.media = make_run_media(reader, run.header.scene, flags.media);
     run.path = flags.resume;
     const Scene& scene = run.header.scene;
-    run.sim.emplace(scene.system, scene.engine, stored.checkpoint());
+    run.sim.emplace(scene.system, scene.engine, state);
     run.writer.emplace(RunWriter::resume(flags.resume));
     return run;
 }
@@ -155,6 +160,7 @@ void write_initial_samples(PreparedRun& run) {
         const Counts c = run.sim->counts();
         run.writer->append_counts(c);
         run.media->on_counts(c);
+        run.counts.push_back(c);
     }
     if (o.energy_interval > 0) run.writer->append_energy(run.sim->energy());
     if (o.frame_interval > 0) write_frame(*run.sim, *run.writer);
@@ -182,6 +188,7 @@ int execute(PreparedRun run, bool resumed, bool quiet) {
                 last = sim.counts();
                 writer.append_counts(last);
                 run.media->on_counts(last);
+                run.counts.push_back(last);
                 due.counts.advance();
             }
             if (due.energy.due(t)) writer.append_energy(sim.energy()), due.energy.advance();
@@ -222,6 +229,8 @@ int execute(PreparedRun run, bool resumed, bool quiet) {
         std::printf("granclock: wrote %s\n", file.c_str());
     std::printf("granclock: final counts: small %d left, %d right; large %d left, %d right\n",
                 c.left[kSmall], c.right[kSmall], c.left[kLarge], c.right[kLarge]);
+    if (run.counts.size() >= 20)
+        std::printf("granclock: %s\n", describe(summarize_populations(run.counts)).c_str());
     return 0;
 }
 

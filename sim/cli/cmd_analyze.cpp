@@ -1,0 +1,68 @@
+// granclock analyze: the state a run's count series shows, and its period.
+#include "analysis_report.hpp"
+#include "commands.hpp"
+
+#include "granclock/runfile.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace granclock::cli {
+
+std::string describe(const PopulationSummary& s) {
+    char line[320];
+    const SpeciesSummary &small = s.species[kSmall], &large = s.species[kLarge];
+    std::snprintf(
+        line, sizeof line,
+        "state %s%s over t in [%.0f, %.0f]: n_1l mean %.2f (%.2f..%.2f), n_2l mean "
+        "%.2f (%.2f..%.2f)",
+        s.state.c_str(),
+        s.period > 0 ? (", period " + std::to_string(static_cast<long>(s.period))).c_str() : "",
+        s.from, s.to, small.mean, small.low, small.high, large.mean, large.low, large.high);
+    return line;
+}
+
+nlohmann::json to_json(const PopulationSummary& s) {
+    nlohmann::json out{{"state", s.state}, {"period", s.period}, {"from", s.from}, {"to", s.to}};
+    for (int i = 0; i < 2; ++i) {
+        const SpeciesSummary& sp = s.species[i];
+        out[i == kSmall ? "small" : "large"] = {{"mean_left", sp.mean},
+                                                {"low_left", sp.low},
+                                                {"high_left", sp.high},
+                                                {"crossings", sp.crossings}};
+    }
+    return out;
+}
+
+void register_analyze(CLI::App& app, Command& chosen) {
+    struct Flags {
+        std::string run;
+        double transient = 0.2;
+        bool json = false;
+    };
+    auto flags = std::make_shared<Flags>();
+    CLI::App* analyze = app.add_subcommand(
+        "analyze", "The state a run shows (HOM, ASC, OSC, d-OSC, s-HOM) and its period, from "
+                   "its count series (docs/states.md)");
+    analyze->add_option("run", flags->run, "run file (.h5)")->required();
+    analyze->add_option("--transient", flags->transient, "share of the run left out at the start")
+        ->check(CLI::Range(0.0, 0.95));
+    analyze->add_flag("--json", flags->json, "print one JSON object");
+    analyze->callback([&chosen, flags] {
+        chosen = [flags] {
+            const RunReader run(flags->run);
+            const auto counts = run.counts();
+            if (counts.size() < 20)
+                throw InputError(flags->run + ": " + std::to_string(counts.size()) +
+                                 " count samples; at least 20 are needed (output.count_interval)");
+            const PopulationSummary summary = summarize_populations(counts, flags->transient);
+            if (flags->json)
+                std::printf("%s\n", to_json(summary).dump(2).c_str());
+            else
+                std::printf("%s: %s\n", flags->run.c_str(), describe(summary).c_str());
+            return 0;
+        };
+    });
+}
+
+} // namespace granclock::cli
