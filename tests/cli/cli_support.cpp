@@ -1,0 +1,72 @@
+#include "cli_support.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace granclock::test {
+namespace {
+
+struct Scratch {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("granclock-cli-test-" + std::to_string(getpid()));
+    Scratch() { std::filesystem::create_directories(path); }
+    ~Scratch() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+    }
+};
+
+} // namespace
+
+std::filesystem::path scratch() {
+    static const Scratch folder;
+    return folder.path;
+}
+
+std::string in_scratch(const std::string& name) {
+    return (scratch() / name).string();
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+Result run_granclock(const std::string& args) {
+    static int calls = 0;
+    const std::string out = in_scratch("stdout" + std::to_string(calls));
+    const std::string err = in_scratch("stderr" + std::to_string(calls++));
+    const std::string command =
+        std::string("'") + GRANCLOCK_EXE + "' " + args + " >'" + out + "' 2>'" + err + "'";
+    const int status = std::system(command.c_str());
+    Result r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_file(out);
+    r.err = read_file(err);
+    return r;
+}
+
+std::string ci_scene() {
+    return std::string(GRANCLOCK_SOURCE_DIR) + "/scenes/ci-small.toml";
+}
+
+const std::string& ci_run() {
+    static const std::string path = [] {
+        const std::string file = in_scratch("ci.h5");
+        const Result r = run_granclock("run '" + ci_scene() + "' --quiet --out '" + file + "'");
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        return file;
+    }();
+    return path;
+}
+
+} // namespace granclock::test

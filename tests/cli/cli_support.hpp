@@ -1,0 +1,30 @@
+// Running the granclock executable from tests, in a fresh folder per test process.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace granclock::test {
+
+struct Result {
+    int exit_code = -1;
+    std::string out; // stdout
+    std::string err; // stderr
+};
+
+// Runs `granclock ARGS` through the shell (ARGS already quoted where needed).
+Result run_granclock(const std::string& args);
+
+// A folder of this test process, removed at exit.
+std::filesystem::path scratch();
+std::string in_scratch(const std::string& name);
+
+// The CI scene (scenes/ci-small.toml) of the source tree.
+std::string ci_scene();
+
+// The CI scene's run file, made once per process (granclock run ... --out).
+const std::string& ci_run();
+
+std::string read_file(const std::string& path);
+
+} // namespace granclock::test

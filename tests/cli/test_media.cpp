@@ -1,0 +1,107 @@
+// What granclock films and plots, read back with FFmpeg (read_movie) and by magic bytes.
+#include "cli_support.hpp"
+
+#include "granclock/movie_reader.hpp"
+#include "granclock/runfile.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace granclock;
+using namespace granclock::test;
+
+namespace {
+
+constexpr double kMovieInterval = 5; // simulated time between movie frames
+const std::string kSmallMovie = " --set movie.width=640 --set movie.height=360"
+                                " --set movie.frame_interval=5";
+
+struct LiveMovie {
+    std::string movie = in_scratch("live.mp4");
+    std::string run = in_scratch("live.h5");
+    LiveMovie() {
+        const Result r = run_granclock("run '" + ci_scene() + "' --quiet" + kSmallMovie +
+                                       " --movie '" + movie + "' --out '" + run + "'");
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+    }
+};
+
+std::vector<Image> frames_of(const std::string& movie, MovieInfo& info) {
+    std::vector<Image> frames;
+    info = read_movie(movie, [&](const Image& frame) { frames.push_back(frame); });
+    return frames;
+}
+
+double mean_difference(const Image& a, const Image& b) {
+    REQUIRE(a.width == b.width);
+    REQUIRE(a.height == b.height);
+    double sum = 0;
+    for (std::size_t k = 0; k < a.rgba.size(); ++k)
+        sum += std::abs(int(a.rgba[k]) - int(b.rgba[k]));
+    return sum / a.rgba.size();
+}
+
+std::string first_bytes(const std::string& path, std::size_t count) {
+    return read_file(path).substr(0, count);
+}
+
+} // namespace
+
+TEST_CASE("granclock run --movie films every movie frame of the run", "[cli]") {
+    const LiveMovie live;
+    const MovieInfo info = read_movie(live.movie);
+    CHECK(info.codec == "h264");
+    CHECK(info.width == 640);
+    CHECK(info.height == 360);
+    CHECK(info.fps == Approx(30));
+    const double duration = RunReader(live.run).header().scene.outputs.duration;
+    // Frames at 0, 5, ..., duration.
+    CHECK(info.frames == std::lround(duration / kMovieInterval) + 1);
+    CHECK(info.duration == Approx(info.frames / 30.0).margin(1.0 / 30));
+}
+
+TEST_CASE("granclock render --movie films the stored frames like the live movie", "[cli]") {
+    const LiveMovie live;
+    const std::string movie = in_scratch("stored.mp4");
+    const Result r =
+        run_granclock("render '" + live.run + "' --movie '" + movie + "' --size 640x360 --fps 10");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    MovieInfo stored_info, live_info;
+    const auto stored = frames_of(movie, stored_info);
+    const auto filmed = frames_of(live.movie, live_info);
+    CHECK(stored_info.frames == long(RunReader(live.run).frame_count()));
+    CHECK(stored_info.fps == Approx(10));
+    CHECK(stored_info.duration == Approx(stored_info.frames / 10.0).margin(0.1));
+    // The run stores a frame at every movie frame's time: the same pictures, up to the
+    // encoder's losses.
+    REQUIRE(stored.size() == filmed.size());
+    for (std::size_t k = 0; k < stored.size(); ++k) {
+        INFO("frame " << k);
+        CHECK(mean_difference(stored[k], filmed[k]) < 1.0);
+    }
+    // Frames differ from each other (the spheres move, the plot grows).
+    CHECK(mean_difference(stored.front(), stored.back()) > 1.0);
+}
+
+TEST_CASE("granclock plot writes the figures of a run and of the model", "[cli]") {
+    const std::string counts = in_scratch("counts.pdf"), orbit = in_scratch("orbit.svg");
+    REQUIRE(run_granclock("plot '" + ci_run() + "' --counts '" + counts + "' --orbit '" + orbit +
+                          "' --from 50 --to 150")
+                .exit_code == 0);
+    CHECK(first_bytes(counts, 5) == "%PDF-");
+    CHECK(read_file(orbit).find("<svg") != std::string::npos);
+
+    const std::string flow = in_scratch("flow.png"), series = in_scratch("model.svg");
+    const std::string model = std::string(GRANCLOCK_SOURCE_DIR) + "/scenes/model-psi19.toml";
+    const Result r = run_granclock("plot --model '" + model + "' --D 144 --flow '" + flow +
+                                   "' --counts '" + series + "' --to 20000");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(first_bytes(flow, 8) == "\x89PNG\r\n\x1a\n");
+    CHECK(first_bytes(series, 5) == "<?xml");
+    CHECK(read_file(series).find("<svg") != std::string::npos);
+}

@@ -1,0 +1,121 @@
+// granclock run end to end: the run file it writes, and a killed run resumed through
+// its files continuing exactly as an uninterrupted one.
+#include "cli_support.hpp"
+
+#include "granclock/runfile.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+using namespace granclock;
+using namespace granclock::test;
+
+TEST_CASE("granclock run writes a complete, readable run file", "[cli]") {
+    const RunReader run(ci_run());
+    const Outputs& o = run.header().scene.outputs;
+    REQUIRE(o.duration == 200.0);
+    // Samples at 0, interval, ..., duration.
+    const auto counts = run.counts();
+    REQUIRE(counts.size() == std::size_t(std::lround(o.duration / o.count_interval)) + 1);
+    CHECK(counts.back().time == Approx(o.duration));
+    const auto n = run.header().scene.system.species;
+    for (const Counts& c : counts) {
+        CHECK(c.left[kSmall] + c.right[kSmall] == n[kSmall].count);
+        CHECK(c.left[kLarge] + c.right[kLarge] == n[kLarge].count);
+    }
+    CHECK(run.frame_count() == std::size_t(std::lround(o.duration / o.frame_interval)) + 1);
+    CHECK(run.frame(run.frame_count() - 1).positions.size() == 3 * run.header().species.size());
+    REQUIRE(run.has_checkpoint());
+    CHECK(run.checkpoint().time == Approx(o.duration));
+    CHECK_FALSE(std::filesystem::exists(ci_run() + ".partial"));
+}
+
+namespace {
+
+// The scene of the resume test: long enough (a few seconds) to be killed on the way.
+const std::string kLongRun =
+    " --quiet --set output.duration=12000 --set output.checkpoint_interval=20";
+
+// Starts `granclock run` in its own process and SIGKILLs it once it has run a while.
+void run_and_kill(const std::string& out) {
+    const pid_t child = fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        const std::string command = std::string("exec '") + GRANCLOCK_EXE + "' run '" + ci_scene() +
+                                    "'" + kLongRun + " --out '" + out + "' >/dev/null 2>&1";
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    const auto partial = out + ".partial";
+    for (int k = 0; k < 1000 && !std::filesystem::exists(partial); ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(600)); // several checkpoints
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    REQUIRE(WIFSIGNALED(status)); // killed, not finished
+}
+
+void require_same_counts(const std::vector<Counts>& a, const std::vector<Counts>& b) {
+    REQUIRE(a.size() == b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        INFO("sample " << k);
+        REQUIRE(a[k].time == b[k].time);
+        REQUIRE(a[k].left == b[k].left);
+        REQUIRE(a[k].right == b[k].right);
+    }
+}
+
+} // namespace
+
+TEST_CASE("a killed run resumed from its file ends as the uninterrupted run", "[cli]") {
+    const std::string whole = in_scratch("whole.h5"), killed = in_scratch("killed.h5");
+    REQUIRE(
+        run_granclock("run '" + ci_scene() + "'" + kLongRun + " --out '" + whole + "'").exit_code ==
+        0);
+    run_and_kill(killed);
+
+    REQUIRE_FALSE(std::filesystem::exists(killed));
+    double stopped = 0;
+    {
+        const RunReader partial(killed); // opens killed.h5.partial
+        REQUIRE(partial.has_checkpoint());
+        const EngineState saved = partial.checkpoint();
+        stopped = saved.time;
+        INFO("killed at t = " << stopped);
+        CHECK(stopped > 0);
+        CHECK(stopped < 12000);
+        CHECK(partial.counts().back().time >= stopped);
+        // The checkpoint is the state at its time: the uninterrupted run's frame then.
+        const RunReader reference(whole);
+        const auto times = reference.frame_times();
+        const auto at = std::find(times.begin(), times.end(), stopped);
+        REQUIRE(at != times.end());
+        const FrameData frame = reference.frame(std::size_t(at - times.begin()));
+        const std::vector<float> saved_positions(saved.position.begin(), saved.position.end());
+        CHECK(saved_positions == frame.positions);
+    }
+    const Result resumed = run_granclock("run --quiet --resume '" + killed + "'");
+    INFO(resumed.err);
+    REQUIRE(resumed.exit_code == 0);
+    REQUIRE(std::filesystem::exists(killed));
+
+    INFO("killed at t = " << stopped);
+    const RunReader a(whole), b(killed);
+    require_same_counts(a.counts(), b.counts());
+    REQUIRE(a.frame_count() == b.frame_count());
+    const FrameData last_a = a.frame(a.frame_count() - 1), last_b = b.frame(b.frame_count() - 1);
+    CHECK(last_a.time == last_b.time);
+    CHECK(last_a.floor_height == last_b.floor_height);
+    CHECK(last_a.positions == last_b.positions); // bit for bit
+    CHECK(a.checkpoint().position == b.checkpoint().position);
+    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+}
