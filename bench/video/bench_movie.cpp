@@ -2,14 +2,24 @@
 // same movie costs the way users make one without granclock (PNG files, then the
 // ffmpeg program). Prints "name: value" lines.
 //
-// The 3D view is a synthetic stand-in (moving rectangles) until the renderer is wired
-// in; its cost is reported as its own stage.
+// Stages are timed alone on one thread: simulating one movie frame interval of the
+// default scene, rendering it (OSMesa), plotting and layout, colour conversion and
+// encoding. The live movie of `granclock run --movie` is then timed end to end with the
+// program's own MovieRecorder fed by a Simulator; a synthetic 3D view (moving
+// rectangles) isolates the plotting and encoding part and drives the PNG + ffmpeg route.
+#include "movie_recorder.hpp"
+
 #include "granclock/movie_frame.hpp"
 #include "granclock/movie_pipeline.hpp"
+#include "granclock/render.hpp"
+#include "granclock/render_scene.hpp"
+#include "granclock/scene.hpp"
+#include "granclock/simulator.hpp"
 #include "granclock/video.hpp"
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -154,6 +164,61 @@ double png_route_fps(const Setup& s, int frames) {
     return frames / (wall_seconds() - start);
 }
 
+// The default scene (what `granclock` with no arguments runs) with its movie settings.
+struct DefaultScene {
+    Scene scene;
+    MovieSettings movie;
+    render::RenderOptions view;
+
+    DefaultScene() {
+        SceneReader reader(default_scene_text(), "<embedded>");
+        scene = read_scene(reader);
+        movie = read_movie_settings(reader, "unused.mp4");
+        view = render::read_render_options(reader);
+    }
+    // Past the start-up transient, where the gas has spread over both compartments.
+    Simulator settled_simulator(double settle_time = 200) const {
+        Simulator sim(scene.system, scene.engine, scene.initial);
+        sim.advance_to(settle_time);
+        return sim;
+    }
+};
+
+std::vector<std::uint8_t> species_of(const Simulator& sim) {
+    std::vector<std::uint8_t> species;
+    for (int i = 0; i < sim.particle_count(); ++i)
+        species.push_back(sim.species_of(i));
+    return species;
+}
+
+// `granclock run --movie` without the run file: a Simulator feeding a MovieRecorder
+// (counts at the scene's count interval, a frame at each movie frame interval).
+double live_movie_fps(const DefaultScene& d, const Setup& s, int frames) {
+    MovieSettings movie = d.movie;
+    movie.file = (s.folder / "live.mp4").string();
+    movie.encoder = s.encoder;
+    Simulator sim(d.scene.system, d.scene.engine, d.scene.initial);
+    const std::vector<std::uint8_t> species = species_of(sim);
+    const double count_interval = d.scene.outputs.count_interval;
+    const double start = wall_seconds();
+    cli::MovieRecorder recorder(movie, d.view, d.scene, species);
+    recorder.on_counts(sim.counts());
+    double next_count = count_interval;
+    std::vector<float> positions;
+    for (int k = 0; k < frames;) {
+        const double t = std::min(next_count, recorder.next_time());
+        if (t > sim.time()) sim.advance_to(t);
+        if (next_count <= t) recorder.on_counts(sim.counts()), next_count += count_interval;
+        if (recorder.next_time() <= t) {
+            sim.positions(positions);
+            recorder.add(t, positions, sim.floor_height());
+            ++k;
+        }
+    }
+    recorder.finish();
+    return frames / (wall_seconds() - start);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -170,9 +235,36 @@ int main(int argc, char** argv) {
                 s.encoder.preset.c_str(), default_crf("libx264"), frames, cores);
 
     // Stages alone, one thread each (the encoder uses its own threads).
+    const DefaultScene scene;
+    std::printf("scene: default (N = %d, movie.frame_interval = %g)\n",
+                scene.scene.system.particle_count(), scene.movie.frame_interval);
     MovieFrameComposer composer(s.layout);
     Image view(int(composer.layout().view.width), int(composer.layout().view.height));
     const int stage_frames = std::min(frames, 40);
+    Simulator sim = scene.settled_simulator();
+    std::vector<std::vector<float>> positions(stage_frames);
+    const double sim_cpu = cpu_per_frame(stage_frames, [&](int k) {
+        sim.advance_to(sim.time() + scene.movie.frame_interval);
+        sim.positions(positions[k]);
+    });
+    const std::vector<std::uint8_t> species = species_of(sim);
+    render::Renderer renderer;
+    render::RenderOptions view_options = scene.view;
+    view_options.width = view.width;
+    view_options.height = view.height;
+    const auto frame_view = [&](int k) {
+        render::FrameView f;
+        f.container = &scene.scene.system.container;
+        f.positions = positions[k];
+        f.species = species;
+        f.radius = {scene.scene.system.species[kSmall].radius,
+                    scene.scene.system.species[kLarge].radius};
+        f.floor_height = sim.floor_height();
+        return f;
+    };
+    renderer.draw(frame_view(0), view_options, view); // creates the GL context
+    const double render_cpu = cpu_per_frame(
+        stage_frames, [&](int k) { renderer.draw(frame_view(k), view_options, view); });
     const double view_cpu = cpu_per_frame(stage_frames, [&](int k) { synthetic_view(view, k); });
     std::vector<CountSeries> series;
     for (int k = 0; k < stage_frames; ++k)
@@ -198,22 +290,34 @@ int main(int argc, char** argv) {
         writer.finish(); // the encoder's look-ahead frames are encoded here
         encode_cpu += (cpu_seconds() - flush_start) / stage_frames;
     }
+    std::printf("cpu_ms_per_frame_simulation: %.2f\n", 1e3 * sim_cpu);
+    std::printf("cpu_ms_per_frame_rendering: %.2f\n", 1e3 * render_cpu);
+    std::printf("render_size: %dx%d\n", view.width, view.height);
     std::printf("cpu_ms_per_frame_view_synthetic: %.2f\n", 1e3 * view_cpu);
     std::printf("cpu_ms_per_frame_plotting_and_layout: %.2f\n", 1e3 * plot_cpu);
     std::printf("cpu_ms_per_frame_colour_conversion: %.2f\n", 1e3 * convert_cpu);
     std::printf("cpu_ms_per_frame_encoding: %.2f\n", 1e3 * encode_cpu);
+    // The live movie: every stage on the cores, but the simulation alone on its thread.
+    const double live_summed = sim_cpu + render_cpu + plot_cpu + convert_cpu + encode_cpu;
+    const double live_bound = std::min(cores / live_summed, 1 / sim_cpu);
+    std::printf("cpu_ms_per_frame_total_live: %.2f\n", 1e3 * live_summed);
+    std::printf("fps_bound_live: %.2f\n", live_bound);
+    const double live_fps = live_movie_fps(scene, s, frames);
+    std::printf("fps_live_movie_end_to_end: %.2f\n", live_fps);
+    std::printf("fraction_of_bound_live: %.3f\n", live_fps / live_bound);
+
+    // The same without simulation and renderer (synthetic view): plots and encoding.
     const double summed = view_cpu + plot_cpu + convert_cpu + encode_cpu;
     const double bound = cores / summed;
-    std::printf("cpu_ms_per_frame_total: %.2f\n", 1e3 * summed);
-    std::printf("fps_bound_from_stages: %.2f\n", bound);
-
+    std::printf("cpu_ms_per_frame_total_synthetic: %.2f\n", 1e3 * summed);
+    std::printf("fps_bound_synthetic: %.2f\n", bound);
     const double pipeline_fps = end_to_end_fps(s, frames);
-    std::printf("fps_end_to_end: %.2f\n", pipeline_fps);
-    std::printf("fraction_of_bound: %.3f\n", pipeline_fps / bound);
+    std::printf("fps_end_to_end_synthetic: %.2f\n", pipeline_fps);
+    std::printf("fraction_of_bound_synthetic: %.3f\n", pipeline_fps / bound);
     const double png_fps = png_route_fps(s, frames);
     if (png_fps > 0) {
         std::printf("fps_png_then_ffmpeg_cli: %.2f\n", png_fps);
-        std::printf("speedup_over_png_route: %.2f\n", pipeline_fps / png_fps);
+        std::printf("speedup_over_png_route_synthetic: %.2f\n", pipeline_fps / png_fps);
     } else {
         std::printf("fps_png_then_ffmpeg_cli: unavailable (the ffmpeg program failed)\n");
     }
