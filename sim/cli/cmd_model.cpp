@@ -38,7 +38,7 @@ Loaded load(const ModelArgs& a) {
     if (a.scene.empty()) throw InputError("model: give a SCENE file (granclock model SCENE)");
     SceneReader reader = SceneReader::from_file(a.scene, a.sets);
     Loaded l{read_scene(reader), flux::read_model_settings(reader), {}};
-    for (const char* table : {"output", "engine", "camera", "movie", "render", "stills"})
+    for (const char* table : {"output", "engine", "camera", "colours", "movie", "stills"})
         reader.skip(table);
     reader.finish();
     if (!a.method.empty())

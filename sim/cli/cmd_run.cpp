@@ -115,12 +115,17 @@ PreparedRun prepare_resume(const RunFlags& flags) {
         throw InputError("--resume " + flags.resume +
                          ": the run continues with its own scene; give no SCENE and no --set");
     PreparedRun run;
-    const RunReader stored(flags.resume);
-    if (!stored.has_checkpoint()) throw InputError(flags.resume + ": no checkpoint to resume from");
-    run.header = stored.header();
-    const EngineState state = stored.checkpoint();
-    for (const Counts& c : stored.counts())
-        if (c.time <= state.time) run.counts.push_back(c);
+    EngineState state;
+    {
+        // Closed before the writer reopens the same file for writing.
+        const RunReader stored(flags.resume);
+        if (!stored.has_checkpoint())
+            throw InputError(flags.resume + ": no checkpoint to resume from");
+        run.header = stored.header();
+        state = stored.checkpoint();
+        for (const Counts& c : stored.counts())
+            if (c.time <= state.time) run.counts.push_back(c);
+    }
     SceneReader reader(run.header.scene_text, flags.resume);
     read_scene(reader);
     run.media = make_run_media(reader, run.header.scene, flags.media);

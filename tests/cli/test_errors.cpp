@@ -78,7 +78,7 @@ TEST_CASE("plot refuses --flow without the model and a run without counts", "[cl
     require_one_line_error(run_granclock("plot '" + ci_run() + "' --counts x.gif"), "x.gif");
 }
 
-TEST_CASE("--help lists every subcommand", "[cli]") {
+TEST_CASE("granclock --help lists every subcommand", "[cli]") {
     const Result r = run_granclock("--help");
     CHECK(r.exit_code == 0);
     for (const char* command : {"run", "model", "render", "check-frame", "plot"}) {

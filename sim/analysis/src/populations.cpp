@@ -16,7 +16,7 @@ std::vector<double> moving_average(const std::vector<double>& x, std::size_t wid
             sum += x[hi++];
         while (lo + half < i)
             sum -= x[lo++];
-        out[i] = sum / static_cast<double>(hi - lo);
+        out[i] = std::clamp(sum / static_cast<double>(hi - lo), 0.0, 1.0); // no round-off below 0
     }
     return out;
 }

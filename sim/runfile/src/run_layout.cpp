@@ -206,12 +206,26 @@ void Series::truncate_after(double time) {
 
 // ---- Checkpoint and statistics -------------------------------------------------------
 
+// Two slots, written in turn; the `slot` attribute of /checkpoint names the last complete
+// one and is set only after that slot is written and flushed. A run killed while it
+// writes a checkpoint so keeps the previous one whole.
+namespace {
+std::string slot_name(int slot) {
+    return "slot" + std::to_string(slot);
+}
+
+h5::Group current_slot(const h5::Group& root) {
+    const h5::Group group = root.open_group("checkpoint");
+    return group.open_group(slot_name(static_cast<int>(group.number<std::int64_t>("slot"))));
+}
+} // namespace
+
 bool has_checkpoint(const h5::Group& root) {
-    return root.contains("checkpoint") && root.open_group("checkpoint").has_attribute("time");
+    return root.contains("checkpoint") && root.open_group("checkpoint").has_attribute("slot");
 }
 
 double checkpoint_time(const h5::Group& root) {
-    return root.open_group("checkpoint").number<double>("time");
+    return current_slot(root).number<double>("time");
 }
 
 void write_checkpoint(const h5::Group& root, const EngineState& state) {
@@ -221,28 +235,31 @@ void write_checkpoint(const h5::Group& root, const EngineState& state) {
         root.fail("/checkpoint",
                   "the state's arrays do not match its " + std::to_string(n) + " spheres");
     const h5::Group group = root.open_or_create_group("checkpoint");
+    const int target =
+        group.has_attribute("slot") ? 1 - static_cast<int>(group.number<std::int64_t>("slot")) : 0;
+    const h5::Group slot = group.open_or_create_group(slot_name(target));
     // Same shapes every time: the datasets are rewritten in place and the file keeps its size.
-    h5::Dataset::write_array(group, "species", {n}, state.species.data());
-    h5::Dataset::write_array(group, "position", {n, 3}, state.position.data());
-    h5::Dataset::write_array(group, "velocity", {n, 3}, state.velocity.data());
-    h5::Dataset::write_array(group, "since_last_collision", {n}, state.since_last_collision.data());
-    write_event_counts(group.open_or_create_group("events"), state.stats);
-    group.set_text("rng_state", state.rng_state);
-    // Written last: a first checkpoint killed half way is not taken for one.
-    group.set_number("time", state.time);
+    h5::Dataset::write_array(slot, "species", {n}, state.species.data());
+    h5::Dataset::write_array(slot, "position", {n, 3}, state.position.data());
+    h5::Dataset::write_array(slot, "velocity", {n, 3}, state.velocity.data());
+    h5::Dataset::write_array(slot, "since_last_collision", {n}, state.since_last_collision.data());
+    write_event_counts(slot.open_or_create_group("events"), state.stats);
+    slot.set_text("rng_state", state.rng_state);
+    slot.set_number("time", state.time);
+    root.flush_file();
+    group.set_number("slot", std::int64_t{target});
 }
 
 EngineState read_checkpoint(const h5::Group& root) {
-    const h5::Group group = root.open_group("checkpoint");
+    const h5::Group slot = current_slot(root);
     EngineState state;
-    state.time = group.number<double>("time");
-    state.rng_state = group.text("rng_state");
-    state.species = h5::Dataset::open(group, "species").read_all<std::uint8_t>();
-    state.position = h5::Dataset::open(group, "position").read_all<double>();
-    state.velocity = h5::Dataset::open(group, "velocity").read_all<double>();
-    state.since_last_collision =
-        h5::Dataset::open(group, "since_last_collision").read_all<double>();
-    state.stats = read_event_counts(group.open_group("events"));
+    state.time = slot.number<double>("time");
+    state.rng_state = slot.text("rng_state");
+    state.species = h5::Dataset::open(slot, "species").read_all<std::uint8_t>();
+    state.position = h5::Dataset::open(slot, "position").read_all<double>();
+    state.velocity = h5::Dataset::open(slot, "velocity").read_all<double>();
+    state.since_last_collision = h5::Dataset::open(slot, "since_last_collision").read_all<double>();
+    state.stats = read_event_counts(slot.open_group("events"));
     return state;
 }
 
