@@ -1,5 +1,6 @@
-// Engine speed on the default scene: collisions and events per second after a warm-up,
-// the share of each event type, and how the cost per event grows with N.
+// Engine speed: collisions (sphere-sphere plus sphere-wall) and events (all, cell
+// crossings included) per second after a warm-up, the share of each event type, the
+// cost per event against N (box widened to keep the density) and against the cell size.
 //   build/bench/engine/engine_bench [--quick]
 #include "granclock/scene.hpp"
 #include "granclock/simulator.hpp"
@@ -9,13 +10,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 using namespace granclock;
 
 namespace {
 
-struct Sample {
+struct Rates {
     double collisions_per_second;
     double events_per_second;
     double ns_per_event;
@@ -26,9 +28,9 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-// Runs `events` events `repeats` times after a warm-up of simulated time.
-std::vector<Sample> measure(Simulator& sim, std::uint64_t events, int repeats) {
-    std::vector<Sample> samples;
+// Medians over `repeats` runs of `events` events each.
+Rates measure(Simulator& sim, std::uint64_t events, int repeats) {
+    std::vector<double> collisions, all, cost;
     for (int r = 0; r < repeats; ++r) {
         const EventStats before = sim.stats();
         const auto start = std::chrono::steady_clock::now();
@@ -36,24 +38,50 @@ std::vector<Sample> measure(Simulator& sim, std::uint64_t events, int repeats) {
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const EventStats& after = sim.stats();
-        const double collisions = static_cast<double>(after.collisions() - before.collisions());
-        const double all = static_cast<double>(after.total() - before.total());
-        samples.push_back({collisions / seconds, all / seconds, 1e9 * seconds / all});
+        const double n_events = static_cast<double>(after.total() - before.total());
+        collisions.push_back(static_cast<double>(after.collisions() - before.collisions()) /
+                             seconds);
+        all.push_back(n_events / seconds);
+        cost.push_back(1e9 * seconds / n_events);
     }
-    return samples;
+    return {median(collisions), median(all), median(cost)};
 }
 
+Scene scene_with(const std::vector<std::string>& sets) {
+    SceneReader reader(default_scene_text(), "<embedded>", sets);
+    return read_scene(reader);
+}
+
+// The default scene with N spheres in a floor widened by N / 400 (same spheres per area).
 Scene scaled_scene(int n_total) {
-    SceneReader reader(default_scene_text(), "<embedded>");
-    Scene scene = read_scene(reader);
+    Scene scene = scene_with({});
     const double factor = static_cast<double>(n_total) / scene.system.particle_count();
-    // Keep the number of spheres per floor area: widen the box in x and y.
     scene.system.container.compartment_width *= std::sqrt(factor);
     scene.system.container.depth *= std::sqrt(factor);
     scene.system.container.hole_center_y = 0.5 * scene.system.container.depth;
     for (auto& s : scene.system.species)
         s.count = static_cast<int>(std::lround(s.count * factor));
     return scene;
+}
+
+void report_scene(const char* label, const Scene& scene, double warmup, std::uint64_t events,
+                  int repeats, bool shares) {
+    Simulator sim(scene.system, scene.engine, scene.initial);
+    sim.advance_to(warmup);
+    const EventStats before = sim.stats();
+    const Rates rates = measure(sim, events, repeats);
+    std::printf("%scollisions_per_second: %.0f\n", label, rates.collisions_per_second);
+    std::printf("%sevents_per_second: %.0f\n", label, rates.events_per_second);
+    if (!shares) return;
+    const EventStats& after = sim.stats();
+    const double total = static_cast<double>(after.total() - before.total());
+    for (int t = 0; t < kEventTypeCount; ++t) {
+        const auto type = static_cast<EventType>(t);
+        std::printf("%sshare_%s: %.4f\n", label, std::string(event_type_name(type)).c_str(),
+                    static_cast<double>(after.of(type) - before.of(type)) / total);
+    }
+    std::printf("%sstale_per_event: %.4f\n", label,
+                static_cast<double>(after.stale - before.stale) / total);
 }
 
 } // namespace
@@ -63,39 +91,32 @@ int main(int argc, char** argv) {
     const std::uint64_t events = quick ? 200'000 : 2'000'000;
     const int repeats = quick ? 3 : 5;
 
-    SceneReader reader(default_scene_text(), "<embedded>");
-    const Scene scene = read_scene(reader);
-    Simulator sim(scene.system, scene.engine, scene.initial);
-    sim.advance_to(quick ? 50.0 : 300.0); // warm-up: let the gas reach its driven state
-    const EventStats before = sim.stats();
-    const auto samples = measure(sim, events, repeats);
-    std::vector<double> collisions, all;
-    for (const auto& s : samples)
-        collisions.push_back(s.collisions_per_second), all.push_back(s.events_per_second);
-    std::printf("scene: %s (N = %d)\n", scene.name.c_str(), sim.particle_count());
-    std::printf("collisions_per_second: %.0f\n", median(collisions));
-    std::printf("events_per_second: %.0f\n", median(all));
-    const EventStats& after = sim.stats();
-    const double total = static_cast<double>(after.total() - before.total());
-    for (int t = 0; t < kEventTypeCount; ++t) {
-        const auto type = static_cast<EventType>(t);
-        std::printf("share_%s: %.4f\n", std::string(event_type_name(type)).c_str(),
-                    static_cast<double>(after.of(type) - before.of(type)) / total);
-    }
-    std::printf("stale_per_event: %.4f\n", static_cast<double>(after.stale - before.stale) / total);
+    const Scene scene = scene_with({});
+    std::printf("scene: %s (N = %d, V_b = %.2f)\n", scene.name.c_str(),
+                scene.system.particle_count(), scene.system.drive.vb);
+    report_scene("", scene, quick ? 50.0 : 300.0, events, repeats, true);
+    // The same spheres clustered (ASC at V_b = 0.40): a dense, collisional state.
+    report_scene("clustered_", scene_with({"drive.vb=0.40"}), quick ? 500.0 : 4000.0, events,
+                 repeats, false);
 
     double base_cost = 0;
     for (int n : {400, 4000, 40000}) {
         const Scene scaled = scaled_scene(n);
         Simulator big(scaled.system, scaled.engine, scaled.initial);
         big.advance_events(events / 2); // warm-up
-        std::vector<double> costs;
-        for (const auto& s : measure(big, events, 3))
-            costs.push_back(s.ns_per_event);
-        const double cost = median(costs);
+        const double cost = measure(big, events, 3).ns_per_event;
         if (n == 400) base_cost = cost;
         std::printf("ns_per_event_N%d: %.1f\n", n, cost);
         std::printf("cost_ratio_N%d_vs_N400: %.2f\n", n, cost / base_cost);
+    }
+
+    // The cell size: the default (the largest contact distance, 4) against larger cells.
+    for (double size : {4.0, 6.0, 8.0, 12.0}) {
+        const Scene sized = scene_with({"engine.cell_size=" + std::to_string(size)});
+        Simulator sim(sized.system, sized.engine, sized.initial);
+        sim.advance_to(quick ? 50.0 : 300.0);
+        std::printf("collisions_per_second_cell%.0f: %.0f\n", size,
+                    measure(sim, events / 2, 3).collisions_per_second);
     }
     return 0;
 }
