@@ -4,6 +4,7 @@
 //   model scan SCENE --scan D=FROM:TO:STEP   attractors, fixed points, Hopf point
 //   model field SCENE --out F.h5             data of the paper's Fig. 3
 #include "commands.hpp"
+#include "model_scene.hpp"
 
 #include "granclock/flux_io.hpp"
 #include "granclock/scene.hpp"
@@ -28,22 +29,13 @@ struct ModelArgs {
     bool json = false;
 };
 
-struct Loaded {
-    Scene scene;
-    flux::ModelSettings settings;
-    flux::Parameters parameters;
-};
+using Loaded = ModelScene;
 
 Loaded load(const ModelArgs& a) {
     if (a.scene.empty()) throw InputError("model: give a SCENE file (granclock model SCENE)");
-    SceneReader reader = SceneReader::from_file(a.scene, a.sets);
-    Loaded l{read_scene(reader), flux::read_model_settings(reader), {}};
-    for (const char* table : {"output", "engine", "camera", "colours", "movie", "stills"})
-        reader.skip(table);
-    reader.finish();
+    Loaded l = load_model_scene(a.scene, a.sets, a.D, a.vb);
     if (!a.method.empty())
         l.settings.attractor.integration.method = flux::method_from_string(a.method);
-    l.parameters = flux::parameters_of(l.scene.system, a.D, a.vb);
     return l;
 }
 

@@ -2,6 +2,7 @@
 //   plot RUN.h5 --counts F [--orbit F]                 Fig. 2 and Fig. 4(b) of a run
 //   plot --model SCENE --flow F [--counts F] [--orbit F]  Fig. 3 and Fig. 2(b) of the model
 #include "commands.hpp"
+#include "model_scene.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux_io.hpp"
@@ -178,13 +179,8 @@ int plot_run(const PlotArgs& a) {
 }
 
 int plot_model(const PlotArgs& a) {
-    SceneReader reader = SceneReader::from_file(a.model_scene, a.sets);
-    const Scene scene = read_scene(reader);
-    const flux::ModelSettings settings = flux::read_model_settings(reader);
-    for (const char* table : {"output", "engine", "camera", "colours", "movie", "stills"})
-        reader.skip(table);
-    reader.finish();
-    const flux::FluxModel model(flux::parameters_of(scene.system, a.D, a.vb));
+    const auto [scene, settings, parameters] = load_model_scene(a.model_scene, a.sets, a.D, a.vb);
+    const flux::FluxModel model(parameters);
     char title[96];
     std::snprintf(title, sizeof title, "flux model, <i>D</i> = %.4g", model.parameters().D);
     if (!a.flow.empty()) {

@@ -1,0 +1,32 @@
+// A scene read for the flux model (granclock model, granclock plot --model): the
+// simulator's tables, the [model] table, and the drawing tables skipped.
+#pragma once
+
+#include "granclock/flux_io.hpp"
+#include "granclock/scene.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace granclock::cli {
+
+struct ModelScene {
+    Scene scene;
+    flux::ModelSettings settings;
+    flux::Parameters parameters;
+};
+
+// D or V_b, when given, replace what the scene's drive implies (flux::parameters_of).
+inline ModelScene load_model_scene(const std::string& path, const std::vector<std::string>& sets,
+                                   std::optional<double> D, std::optional<double> vb) {
+    SceneReader reader = SceneReader::from_file(path, sets);
+    ModelScene loaded{read_scene(reader), flux::read_model_settings(reader), {}};
+    for (const char* table : {"output", "engine", "camera", "colours", "movie", "stills"})
+        reader.skip(table);
+    reader.finish();
+    loaded.parameters = flux::parameters_of(loaded.scene.system, D, vb);
+    return loaded;
+}
+
+} // namespace granclock::cli
