@@ -118,3 +118,20 @@ TEST_CASE("a saw-tooth floor kicks at v_b and never lets a ball below it", "[sin
     CHECK(worst > -1e-9);
     CHECK(sim.stats().of(EventType::Floor) > 10); // steady flights last about 18
 }
+
+TEST_CASE("ten million time units of elastic bouncing keep the period and the height",
+          "[single-ball]") {
+    // Dropped from 20 above contact: every flight lasts 2 sqrt(2 h / g) exactly. Times are
+    // re-expressed from a moving origin, so t = 10^7 is resolved as finely as t = 1.
+    const double drop = 20.0;
+    Simulator sim = one_ball(plain_system(1, 1), {10, 25, 1.0 + drop}, {0, 0, 0});
+    const double fall = std::sqrt(2 * drop), flight = 2 * fall;
+    const double t_end = 1e7;
+    sim.advance_to(t_end);
+    // Where the analytic motion is at t_end: the phase within the current flight.
+    const double phase = std::fmod(t_end - fall, flight); // time since the last bounce
+    const double height = fall * phase - 0.5 * phase * phase;
+    CHECK(sim.position_of(0)[2] - 1.0 == Approx(height).margin(1e-6));
+    CHECK(static_cast<double>(sim.stats().of(EventType::Floor)) ==
+          std::floor((t_end - fall) / flight) + 1);
+}
