@@ -1,5 +1,7 @@
 #include "movie_recorder.hpp"
 
+#include "granclock/populations.hpp"
+
 namespace granclock::cli {
 namespace {
 
@@ -51,6 +53,7 @@ MovieRecorder::~MovieRecorder() = default;
 
 void MovieRecorder::on_counts(const Counts& c) {
     series_.append_counts(c.time, c.left, c.right);
+    counts_.push_back(c);
 }
 
 double MovieRecorder::next_time() const {
@@ -65,6 +68,9 @@ void MovieRecorder::add(double time, std::vector<float> positions, double floor_
     job.series = series_;
     job.caption = caption_;
     job.caption.time = time;
+    // The state so far, once the series is long enough to tell (docs/states.md).
+    const std::string state = summarize_populations(counts_).state;
+    if (state != "undetermined") job.caption.state = state;
     pipeline_->push(std::move(job));
     while (next_time() <= time)
         ++next_index_;

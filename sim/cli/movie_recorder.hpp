@@ -30,6 +30,7 @@ class MovieRecorder {
     MovieSettings settings_;
     Caption caption_;
     CountSeries series_;
+    std::vector<Counts> counts_; // for the state named in the caption
     long next_index_ = 0;
     std::unique_ptr<MovieWriter> writer_;
     std::unique_ptr<MoviePipeline> pipeline_;
