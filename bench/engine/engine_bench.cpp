@@ -110,8 +110,9 @@ int main(int argc, char** argv) {
         std::printf("cost_ratio_N%d_vs_N400: %.2f\n", n, cost / base_cost);
     }
 
-    // The cell size: the default (the largest contact distance, 4) against larger cells.
-    for (double size : {4.0, 6.0, 8.0, 12.0}) {
+    // The cell size: the automatic one contact distance (4) against larger cells, which
+    // help the dilute gas and hurt the clustered state (measured; see the closing figures).
+    for (double size : {4.0, 5.0, 6.0, 8.0, 12.0}) {
         const Scene sized = scene_with({"engine.cell_size=" + std::to_string(size)});
         Simulator sim(sized.system, sized.engine, sized.initial);
         sim.advance_to(quick ? 50.0 : 300.0);
