@@ -211,7 +211,7 @@ double live_movie_fps(const DefaultScene& d, const Setup& s, int frames) {
         if (next_count <= t) recorder.on_counts(sim.counts()), next_count += count_interval;
         if (recorder.next_time() <= t) {
             sim.positions(positions);
-            recorder.add(t, positions, sim.floor_height());
+            recorder.add(t, positions, {}, sim.floor_height());
             ++k;
         }
     }

@@ -225,6 +225,7 @@ int movie_command(const RenderArgs& args) {
     const RunReader& run = frames.run();
     const MovieSettings settings = movie_settings_for(run, args);
     const render::RenderOptions view = options_for(run, args);
+    frames.estimate_speeds(view);
     const std::vector<Counts> counts = run.counts();
     const auto& times = frames.times();
     const InterruptGuard interrupt_guard;
@@ -235,8 +236,9 @@ int movie_command(const RenderArgs& args) {
         // The count plot of frame k shows every sample up to its time.
         while (next_count < counts.size() && counts[next_count].time <= times[k])
             recorder.on_counts(counts[next_count++]);
-        FrameData frame = run.frame(k);
-        recorder.add(frame.time, std::move(frame.positions), frame.floor_height);
+        const render::FrameView frame = frames.view(k);
+        recorder.add(times[k], {frame.positions.begin(), frame.positions.end()},
+                     {frame.speeds.begin(), frame.speeds.end()}, frame.floor_height);
         show_progress(k + 1, times.size());
     }
     const std::string path = recorder.finish();

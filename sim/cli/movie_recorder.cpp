@@ -27,6 +27,7 @@ FrameRendererFactory worker_factory(const MovieSettings& settings, render::Rende
             frame.species = species;
             frame.radius = radius;
             frame.floor_height = job.floor_height;
+            frame.speeds = job.speeds;
             renderer->draw(frame, view, *picture);
             return composer->compose(*picture, job.series, job.time, job.caption);
         };
@@ -60,10 +61,12 @@ double MovieRecorder::next_time() const {
     return next_index_ * settings_.frame_interval;
 }
 
-void MovieRecorder::add(double time, std::vector<float> positions, double floor_height) {
+void MovieRecorder::add(double time, std::vector<float> positions, std::vector<float> speeds,
+                        double floor_height) {
     FrameJob job;
     job.time = time;
     job.positions = std::move(positions);
+    job.speeds = std::move(speeds);
     job.floor_height = floor_height;
     job.series = series_;
     job.caption = caption_;

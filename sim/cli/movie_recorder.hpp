@@ -22,7 +22,9 @@ class MovieRecorder {
     void on_counts(const Counts& counts);
     // The next simulated time a frame is due, and adding that frame.
     double next_time() const;
-    void add(double time, std::vector<float> positions, double floor_height);
+    // `speeds` (one per sphere) only when the view colours by speed; else empty.
+    void add(double time, std::vector<float> positions, std::vector<float> speeds,
+             double floor_height);
     // Flushes the encoder and renames the file; returns its path.
     std::string finish();
 

@@ -6,9 +6,19 @@
 #include "granclock/render_scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace granclock::cli {
 namespace {
+
+std::vector<float> speeds_of(const Simulator& sim) {
+    std::vector<float> speeds(sim.particle_count());
+    for (int i = 0; i < sim.particle_count(); ++i) {
+        const auto v = sim.velocity_of(i);
+        speeds[i] = static_cast<float>(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    }
+    return speeds;
+}
 
 class PictureMedia final : public RunMedia {
   public:
@@ -49,10 +59,11 @@ class PictureMedia final : public RunMedia {
     }
 
     void capture(const Simulator& sim) override {
-        std::vector<float> positions;
+        std::vector<float> positions, speeds;
         sim.positions(positions);
+        if (stills_.options.colours.by == render::ColourBy::Speed) speeds = speeds_of(sim);
         if (recorder_ && recorder_->next_time() <= sim.time())
-            recorder_->add(sim.time(), positions, sim.floor_height());
+            recorder_->add(sim.time(), positions, speeds, sim.floor_height());
         while (next_still_ < stills_.times.size() && stills_.times[next_still_] <= sim.time()) {
             render::FrameView frame;
             frame.container = &scene_.system.container;
@@ -61,6 +72,7 @@ class PictureMedia final : public RunMedia {
             frame.radius = {scene_.system.species[kSmall].radius,
                             scene_.system.species[kLarge].radius};
             frame.floor_height = sim.floor_height();
+            frame.speeds = speeds;
             const std::string path = stills_.path_for(scene_.name, sim.time());
             render::write_still(renderer_, frame, stills_.options, path);
             written_.push_back(path);

@@ -18,8 +18,9 @@ struct FrameJob {
     long index = 0; // set by push(): 0, 1, 2, ...
     double time = 0;
     std::vector<float> positions; // x y z per sphere, as Simulator::positions gives them
+    std::vector<float> speeds;    // per sphere; only when colouring by speed
     double floor_height = 0;
-    CountSeries series;           // the counts up to `time`
+    CountSeries series; // the counts up to `time`
     Caption caption;
 };
 
@@ -51,6 +52,5 @@ class MoviePipeline {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
-
 
 } // namespace granclock
