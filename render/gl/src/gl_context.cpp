@@ -15,7 +15,8 @@ OSMesaContext as_osmesa(void* context) {
     return static_cast<OSMesaContext>(context);
 }
 
-template <class Pointer> void load(Pointer& pointer, const char* name) {
+template <class Pointer>
+void load(Pointer& pointer, const char* name) {
     pointer = reinterpret_cast<Pointer>(OSMesaGetProcAddress(name));
     if (pointer == nullptr)
         throw RunError(std::string("OSMesa does not provide the OpenGL function ") + name);

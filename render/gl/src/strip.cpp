@@ -11,7 +11,8 @@
 namespace granclock::render {
 namespace {
 
-template <class T, void (*Free)(T*)> struct Deleter {
+template <class T, void (*Free)(T*)>
+struct Deleter {
     void operator()(T* p) const { Free(p); }
 };
 using Surface = std::unique_ptr<cairo_surface_t, Deleter<cairo_surface_t, cairo_surface_destroy>>;

@@ -53,7 +53,8 @@ struct PlotCanvas::Impl {
                 double(cairo_image_surface_get_height(surface))};
     }
     // Clears to white and hands the drawing the whole canvas.
-    template <class Draw> DataToDevice draw(Draw&& drawing) {
+    template <class Draw>
+    DataToDevice draw(Draw&& drawing) {
         plot::fill_white(cr, whole());
         const DataToDevice map = drawing(cr, text, style, whole());
         cairo_surface_flush(surface);

@@ -142,5 +142,4 @@ long MoviePipeline::frames_encoded() const {
     return impl_->encoded;
 }
 
-
 } // namespace granclock
