@@ -124,7 +124,8 @@ struct Simulator::Impl {
     void* observer_user = nullptr;
 
     // Collapse guard.
-    std::uint64_t events_at_check = 0;
+    static constexpr std::uint64_t kCollapseWindow = 1u << 22; // events between checks
+    std::uint64_t events_until_check = kCollapseWindow;
     double time_at_check = 0;
 
     Impl(const System& s, const EngineOptions& o) : system(s), options(o), geometry(s.container) {
@@ -529,19 +530,19 @@ struct Simulator::Impl {
         now = t_local;
     }
 
+    // Called once per processed event (stale ones included): a countdown, so that the hot
+    // path does not add up the statistics every time.
     void guard_against_collapse() {
-        constexpr std::uint64_t kWindow = 1u << 22;
-        const std::uint64_t processed = stats.total() + stats.stale;
-        if (processed - events_at_check < kWindow) return;
+        if (--events_until_check > 0) return;
+        events_until_check = kCollapseWindow;
         const double elapsed = origin + now - time_at_check;
         if (elapsed < 1e-6) {
             std::ostringstream what;
-            what << "simulated time stopped advancing at t = " << origin + now << " (" << kWindow
-                 << " events within " << elapsed
+            what << "simulated time stopped advancing at t = " << origin + now << " ("
+                 << kCollapseWindow << " events within " << elapsed
                  << "): inelastic collapse; raise collisions.contact_duration (TC model)";
             throw RunError(what.str());
         }
-        events_at_check = processed;
         time_at_check = origin + now;
     }
 
@@ -578,7 +579,7 @@ struct Simulator::Impl {
         for (std::size_t i = 0; i < particles.size(); ++i)
             predict(static_cast<int>(i));
         calendar.reset(prediction_time);
-        events_at_check = stats.total() + stats.stale;
+        events_until_check = kCollapseWindow;
         time_at_check = origin;
     }
 
