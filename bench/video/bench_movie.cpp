@@ -184,13 +184,6 @@ struct DefaultScene {
     }
 };
 
-std::vector<std::uint8_t> species_of(const Simulator& sim) {
-    std::vector<std::uint8_t> species;
-    for (int i = 0; i < sim.particle_count(); ++i)
-        species.push_back(sim.species_of(i));
-    return species;
-}
-
 // `granclock run --movie` without the run file: a Simulator feeding a MovieRecorder
 // (counts at the scene's count interval, a frame at each movie frame interval).
 double live_movie_fps(const DefaultScene& d, const Setup& s, int frames) {
@@ -198,7 +191,7 @@ double live_movie_fps(const DefaultScene& d, const Setup& s, int frames) {
     movie.file = (s.folder / "live.mp4").string();
     movie.encoder = s.encoder;
     Simulator sim(d.scene.system, d.scene.engine, d.scene.initial);
-    const std::vector<std::uint8_t> species = species_of(sim);
+    const std::vector<std::uint8_t> species = sim.species();
     const double count_interval = d.scene.outputs.count_interval;
     const double start = wall_seconds();
     cli::MovieRecorder recorder(movie, d.view, d.scene, species);
@@ -247,20 +240,13 @@ int main(int argc, char** argv) {
         sim.advance_to(sim.time() + scene.movie.frame_interval);
         sim.positions(positions[k]);
     });
-    const std::vector<std::uint8_t> species = species_of(sim);
+    const std::vector<std::uint8_t> species = sim.species();
     render::Renderer renderer;
     render::RenderOptions view_options = scene.view;
     view_options.width = view.width;
     view_options.height = view.height;
     const auto frame_view = [&](int k) {
-        render::FrameView f;
-        f.container = &scene.scene.system.container;
-        f.positions = positions[k];
-        f.species = species;
-        f.radius = {scene.scene.system.species[kSmall].radius,
-                    scene.scene.system.species[kLarge].radius};
-        f.floor_height = sim.floor_height();
-        return f;
+        return render::frame_of(scene.scene.system, positions[k], species, sim.floor_height());
     };
     renderer.draw(frame_view(0), view_options, view); // creates the GL context
     const double render_cpu = cpu_per_frame(

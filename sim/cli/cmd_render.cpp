@@ -118,15 +118,8 @@ class RunFrames {
         Slot& s = slots_[slot];
         s.data = run_.frame(k);
         if (by_speed_) s.speeds = speeds(k, s.data);
-        render::FrameView v;
-        v.container = &run_.header().scene.system.container;
-        v.positions = s.data.positions;
-        v.species = run_.header().species;
-        const auto& species = run_.header().scene.system.species;
-        v.radius = {species[kSmall].radius, species[kLarge].radius};
-        v.floor_height = s.data.floor_height;
-        v.speeds = s.speeds;
-        return v;
+        return render::frame_of(run_.header().scene.system, s.data.positions, run_.header().species,
+                                s.data.floor_height, s.speeds);
     }
 
   private:

@@ -104,8 +104,7 @@ PreparedRun prepare_new(const RunFlags& flags) {
     run.header.program_version = GRANCLOCK_VERSION;
     run.header.scene_source = reader.source();
     run.header.scene_text = reader.resolved_text();
-    for (int i = 0; i < run.sim->particle_count(); ++i)
-        run.header.species.push_back(run.sim->species_of(i));
+    run.header.species = run.sim->species();
     run.writer.emplace(RunWriter::create(run.path, run.header));
     return run;
 }

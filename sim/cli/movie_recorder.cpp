@@ -13,22 +13,15 @@ FrameRendererFactory worker_factory(const MovieSettings& settings, render::Rende
     const MovieLayout placement = movie_layout(layout);
     view.width = static_cast<int>(placement.view.width);
     view.height = static_cast<int>(placement.view.height);
-    const Container container = scene.system.container;
-    const std::array<double, 2> radius{scene.system.species[kSmall].radius,
-                                       scene.system.species[kLarge].radius};
+    const System system = scene.system;
     return [=, &species]() -> FrameRenderer {
         auto renderer = std::make_shared<render::Renderer>();
         auto composer = std::make_shared<MovieFrameComposer>(layout);
         auto picture = std::make_shared<Image>();
         return [=, &species](const FrameJob& job) -> const Image& {
-            render::FrameView frame;
-            frame.container = &container;
-            frame.positions = job.positions;
-            frame.species = species;
-            frame.radius = radius;
-            frame.floor_height = job.floor_height;
-            frame.speeds = job.speeds;
-            renderer->draw(frame, view, *picture);
+            renderer->draw(
+                render::frame_of(system, job.positions, species, job.floor_height, job.speeds),
+                view, *picture);
             return composer->compose(*picture, job.series, job.time, job.caption);
         };
     };

@@ -44,8 +44,7 @@ class PictureMedia final : public RunMedia {
     }
 
     void start(const Simulator& sim) override {
-        for (int i = 0; i < sim.particle_count(); ++i)
-            species_.push_back(sim.species_of(i));
+        species_ = sim.species();
         if (movie_settings_.enabled)
             recorder_ =
                 std::make_unique<MovieRecorder>(movie_settings_, stills_.options, scene_, species_);
@@ -65,16 +64,11 @@ class PictureMedia final : public RunMedia {
         if (recorder_ && recorder_->next_time() <= sim.time())
             recorder_->add(sim.time(), positions, speeds, sim.floor_height());
         while (next_still_ < stills_.times.size() && stills_.times[next_still_] <= sim.time()) {
-            render::FrameView frame;
-            frame.container = &scene_.system.container;
-            frame.positions = positions;
-            frame.species = species_;
-            frame.radius = {scene_.system.species[kSmall].radius,
-                            scene_.system.species[kLarge].radius};
-            frame.floor_height = sim.floor_height();
-            frame.speeds = speeds;
             const std::string path = stills_.path_for(scene_.name, sim.time());
-            render::write_still(renderer_, frame, stills_.options, path);
+            render::write_still(
+                renderer_,
+                render::frame_of(scene_.system, positions, species_, sim.floor_height(), speeds),
+                stills_.options, path);
             written_.push_back(path);
             ++next_still_;
         }

@@ -704,6 +704,14 @@ std::array<double, 3> Simulator::position_of(int i) const {
 std::array<double, 3> Simulator::velocity_of(int i) const {
     return impl_->motion_at(i, impl_->now).v;
 }
+std::vector<std::uint8_t> Simulator::species() const {
+    std::vector<std::uint8_t> out;
+    out.reserve(impl_->particles.size());
+    for (const Particle& p : impl_->particles)
+        out.push_back(p.species);
+    return out;
+}
+
 std::uint8_t Simulator::species_of(int i) const {
     return impl_->particles[i].species;
 }

@@ -62,6 +62,15 @@ struct FrameView {
     std::span<const float> speeds; // per sphere; needed only for ColourBy::Speed
 };
 
+// A frame of `system`'s container and species radii; `system` must outlive the view.
+inline FrameView frame_of(const System& system, std::span<const float> positions,
+                          std::span<const std::uint8_t> species, double floor_height,
+                          std::span<const float> speeds = {}) {
+    return {&system.container, positions,
+            species,           {system.species[kSmall].radius, system.species[kLarge].radius},
+            floor_height,      speeds};
+}
+
 // Owns one OSMesa context and its GL objects, created on the first draw and reused for
 // every later frame: per frame only the sphere buffer is refilled. Not thread-safe;
 // one Renderer per thread.

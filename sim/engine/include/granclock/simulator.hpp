@@ -95,7 +95,8 @@ class Simulator {
     std::array<double, 3> position_of(int particle) const;
     std::array<double, 3> velocity_of(int particle) const;
     std::uint8_t species_of(int particle) const;
-    double floor_height() const; // the floor's z at time()
+    std::vector<std::uint8_t> species() const; // per particle, kSmall or kLarge
+    double floor_height() const;               // the floor's z at time()
     const EventStats& stats() const;
 
     // Brings every sphere to time() and rebuilds the calendar; then returns the state.
