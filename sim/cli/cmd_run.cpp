@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <optional>
 
@@ -50,10 +51,12 @@ class Schedule {
 // One line on a terminal, rewritten in place about twice a second; silent otherwise.
 class Progress {
   public:
-    Progress(double start, double duration, bool quiet)
-        : on_(!quiet && isatty(STDERR_FILENO)), start_(start), duration_(duration) {}
+    Progress(const Simulator& sim, double duration, bool quiet)
+        : on_(!quiet && isatty(STDERR_FILENO)), start_(sim.time()), duration_(duration),
+          events_at_start_(sim.stats().total()) {}
 
-    void update(const Simulator& sim, const Counts& counts) {
+    // Shows the latest count sample, if any.
+    void update(const Simulator& sim, const std::vector<Counts>& series) {
         if (!on_) return;
         const auto now = std::chrono::steady_clock::now();
         if (now - last_ < std::chrono::milliseconds(500)) return;
@@ -61,13 +64,15 @@ class Progress {
         const double rate = static_cast<double>(sim.stats().total() - events_at_start_) / wall;
         const double done = (sim.time() - start_) / (duration_ - start_);
         const double left = done > 0 ? wall * (1 - done) / done : 0;
-        std::fprintf(stderr,
-                     "\rt = %.0f / %.0f  %.2f M events/s  %.0f s left  small %d|%d  large %d|%d ",
-                     sim.time(), duration_, rate / 1e6, left, counts.left[kSmall],
-                     counts.right[kSmall], counts.left[kLarge], counts.right[kLarge]);
+        std::fprintf(stderr, "\rt = %.0f / %.0f  %.2f M events/s  %.0f s left", sim.time(),
+                     duration_, rate / 1e6, left);
+        if (!series.empty()) {
+            const Counts& c = series.back();
+            std::fprintf(stderr, "  small %d|%d  large %d|%d ", c.left[kSmall], c.right[kSmall],
+                         c.left[kLarge], c.right[kLarge]);
+        }
         last_ = now;
     }
-    void mark_start(const Simulator& sim) { events_at_start_ = sim.stats().total(); }
     void done() {
         if (on_) std::fprintf(stderr, "\n");
     }
@@ -75,8 +80,8 @@ class Progress {
   private:
     bool on_;
     double start_, duration_;
+    std::uint64_t events_at_start_;
     std::chrono::steady_clock::time_point begin_ = std::chrono::steady_clock::now(), last_{};
-    std::uint64_t events_at_start_ = 0;
 };
 
 struct PreparedRun {
@@ -157,15 +162,18 @@ void write_frame(Simulator& sim, RunWriter& writer) {
     writer.append_frame(frame);
 }
 
+// One sample of the populations: to the file, the media and the series for the state.
+void record_counts(PreparedRun& run) {
+    const Counts c = run.sim->counts();
+    run.writer->append_counts(c);
+    run.media->on_counts(c);
+    run.counts.push_back(c);
+}
+
 // Samples at the start of a new run (t = 0): the first point of every series.
 void write_initial_samples(PreparedRun& run) {
     const Outputs& o = run.header.scene.outputs;
-    if (o.count_interval > 0) {
-        const Counts c = run.sim->counts();
-        run.writer->append_counts(c);
-        run.media->on_counts(c);
-        run.counts.push_back(c);
-    }
+    if (o.count_interval > 0) record_counts(run);
     if (o.energy_interval > 0) run.writer->append_energy(run.sim->energy());
     if (o.frame_interval > 0) write_frame(*run.sim, *run.writer);
 }
@@ -178,37 +186,25 @@ int execute(PreparedRun run, bool resumed, bool quiet) {
     run.media->start(sim);
     if (!resumed) write_initial_samples(run);
     OutputSchedules due(o, start);
-    Progress progress(start, o.duration, quiet);
-    progress.mark_start(sim);
+    Progress progress(sim, o.duration, quiet);
     const InterruptGuard interrupt_guard;
     const auto wall_start = std::chrono::steady_clock::now();
     const std::uint64_t collisions_at_start = sim.stats().collisions();
-    Counts last = sim.counts();
+    std::exception_ptr failure; // a RunError: the state is saved all the same
     try {
         while (sim.time() < o.duration && !interrupted()) {
             const double t = due.next(*run.media, o.duration);
             sim.advance_to(t);
-            if (due.counts.due(t)) {
-                last = sim.counts();
-                writer.append_counts(last);
-                run.media->on_counts(last);
-                run.counts.push_back(last);
-                due.counts.advance();
-            }
+            if (due.counts.due(t)) record_counts(run), due.counts.advance();
             if (due.energy.due(t)) writer.append_energy(sim.energy()), due.energy.advance();
             if (due.frames.due(t)) write_frame(sim, writer), due.frames.advance();
             if (run.media->next_time() <= t) run.media->capture(sim);
             if (due.checkpoints.due(t))
                 writer.write_checkpoint(sim.checkpoint()), due.checkpoints.advance();
-            progress.update(sim, last);
+            progress.update(sim, run.counts);
         }
     } catch (const RunError&) {
-        progress.done();
-        writer.write_checkpoint(sim.checkpoint());
-        std::fprintf(stderr, "granclock: state saved in %s.partial (resume with --resume)\n",
-                     run.path.c_str());
-        run.media->finish();
-        throw;
+        failure = std::current_exception();
     }
     progress.done();
     const double wall =
@@ -216,6 +212,11 @@ int execute(PreparedRun run, bool resumed, bool quiet) {
     writer.write_checkpoint(sim.checkpoint());
     writer.write_event_stats(sim.stats(), wall);
     const auto media_files = run.media->finish();
+    if (failure) {
+        std::fprintf(stderr, "granclock: state saved in %s.partial (resume with --resume)\n",
+                     run.path.c_str());
+        std::rethrow_exception(failure);
+    }
     if (interrupted()) {
         std::fprintf(stderr,
                      "granclock: interrupted at t = %.1f; state saved in %s.partial "
