@@ -18,6 +18,15 @@ void require_one_line_error(const Result& r, const std::string& named) {
     CHECK(r.err.find(named) != std::string::npos);
 }
 
+// A 20-time-unit run of the CI scene with one output switched off, e.g. "frame_interval".
+std::string short_run_without(const std::string& output, const std::string& file) {
+    const std::string run = in_scratch(file);
+    REQUIRE(run_granclock("run '" + ci_scene() + "' --quiet --set output." + output +
+                          "=0 --set output.duration=20 --out '" + run + "'")
+                .exit_code == 0);
+    return run;
+}
+
 } // namespace
 
 TEST_CASE("an unknown scene key is refused by name", "[cli]") {
@@ -55,24 +64,14 @@ TEST_CASE("render and check-frame name a missing file", "[cli]") {
 }
 
 TEST_CASE("render --movie refuses a run without frames", "[cli]") {
-    const std::string run = in_scratch("no-frames.h5");
-    REQUIRE(
-        run_granclock("run '" + ci_scene() +
-                      "' --quiet --set output.frame_interval=0 --set output.duration=20 --out '" +
-                      run + "'")
-            .exit_code == 0);
+    const std::string run = short_run_without("frame_interval", "no-frames.h5");
     const Result r = run_granclock("render '" + run + "' --movie '" + in_scratch("none.mp4") + "'");
     require_one_line_error(r, "no-frames.h5");
     CHECK(r.err.find("no frames") != std::string::npos);
 }
 
 TEST_CASE("plot refuses --flow without the model and a run without counts", "[cli]") {
-    const std::string run = in_scratch("no-counts.h5");
-    REQUIRE(
-        run_granclock("run '" + ci_scene() +
-                      "' --quiet --set output.count_interval=0 --set output.duration=20 --out '" +
-                      run + "'")
-            .exit_code == 0);
+    const std::string run = short_run_without("count_interval", "no-counts.h5");
     require_one_line_error(run_granclock("plot '" + ci_run() + "' --flow x.pdf"), "--flow");
     require_one_line_error(run_granclock("plot '" + run + "' --counts x.pdf"), "no-counts.h5");
     require_one_line_error(run_granclock("plot '" + ci_run() + "' --counts x.gif"), "x.gif");
