@@ -187,7 +187,7 @@ std::vector<double> strip_times(const RunFrames& frames, const RenderArgs& args)
         t.push_back(c.time);
         n1l.push_back(n_small > 0 ? double(c.left[kSmall]) / n_small : 0.0);
     }
-    return render::one_period_times(t, n1l, args.strip);
+    return one_period_times(t, n1l, args.strip);
 }
 
 // The run's [movie] keys, the flags on top; every stored frame is a movie frame.

@@ -4,9 +4,9 @@ target_link_libraries(granclock_golden_frames PUBLIC granclock_render)
 target_compile_definitions(granclock_golden_frames PRIVATE GRANCLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 granclock_warnings(granclock_golden_frames)
 
-# No OpenGL: camera and projection, colours, scene keys, periods, PNG files.
+# No OpenGL: camera and projection, colours, scene keys, PNG files.
 granclock_add_test(test_render_math
-  SOURCES test_camera.cpp test_colours.cpp test_period.cpp test_png.cpp
+  SOURCES test_camera.cpp test_colours.cpp test_png.cpp
   LIBS granclock_render LABELS unit)
 
 # Through OSMesa (llvmpipe): pictures, determinism, golden frames, check-frame. Not

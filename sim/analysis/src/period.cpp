@@ -4,7 +4,7 @@
 
 #include <numeric>
 
-namespace granclock::render {
+namespace granclock {
 namespace {
 
 std::vector<double> centred(std::span<const double> x) {
@@ -69,4 +69,4 @@ std::vector<double> one_period_times(std::span<const double> t, std::span<const 
     return times;
 }
 
-} // namespace granclock::render
+} // namespace granclock

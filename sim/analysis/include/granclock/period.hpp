@@ -1,10 +1,12 @@
-// The oscillation period of a count series, for strips of snapshots across one period.
+// The oscillation period of a count series by autocorrelation, for strips of snapshots
+// across one period. (summarize_populations counts crossings instead: cheap enough to
+// run at every movie frame.)
 #pragma once
 
 #include <span>
 #include <vector>
 
-namespace granclock::render {
+namespace granclock {
 
 // The dominant period of x(t), t uniformly spaced: the highest autocorrelation in its
 // second positive lobe (the first repeat), refined by a parabola through the
@@ -16,4 +18,4 @@ double dominant_period(std::span<const double> t, std::span<const double> x);
 std::vector<double> one_period_times(std::span<const double> t, std::span<const double> x,
                                      int count);
 
-} // namespace granclock::render
+} // namespace granclock

@@ -33,14 +33,14 @@ Series oscillation(double period, double duration, double dt, double noise) {
 TEST_CASE("the dominant period of a noisy oscillation") {
     for (double period : {137.0, 420.0}) {
         const Series s = oscillation(period, 3000.0, 1.0, 0.05);
-        CHECK(render::dominant_period(s.t, s.x) == Approx(period).epsilon(0.02));
+        CHECK(dominant_period(s.t, s.x) == Approx(period).epsilon(0.02));
     }
 }
 
 TEST_CASE("snapshot times span one period from an upward crossing") {
     const double period = 200.0;
     const Series s = oscillation(period, 2000.0, 1.0, 0.0);
-    const auto times = render::one_period_times(s.t, s.x, 5);
+    const auto times = one_period_times(s.t, s.x, 5);
     REQUIRE(times.size() == 5);
     CHECK(std::fmod(times[0] + 1.0, period) <= 2.0); // sin crosses upwards at multiples of T
     CHECK(times[4] - times[0] == Approx(0.8 * period).epsilon(0.02));
@@ -55,7 +55,7 @@ TEST_CASE("a series without oscillation has no period") {
         s.t.push_back(i);
         s.x.push_back(gauss(rng));
     }
-    CHECK_THROWS_AS(render::dominant_period(s.t, s.x), InputError);
+    CHECK_THROWS_AS(dominant_period(s.t, s.x), InputError);
     const std::vector<double> flat(100, 0.5), t(flat.size(), 0.0);
-    CHECK_THROWS_AS(render::dominant_period(t, flat), InputError);
+    CHECK_THROWS_AS(dominant_period(t, flat), InputError);
 }
