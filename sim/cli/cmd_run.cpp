@@ -130,8 +130,8 @@ PreparedRun prepare_resume(const RunFlags& flags) {
         for (const Counts& c : stored.counts())
             if (c.time <= state.time) run.counts.push_back(c);
     }
+    // The run's own scene for its drawing tables; the simulator's came with the header.
     SceneReader reader(run.header.scene_text, flags.resume);
-    read_scene(reader);
     run.media = make_run_media(reader, run.header.scene, flags.media);
     run.path = flags.resume;
     const Scene& scene = run.header.scene;
