@@ -56,18 +56,22 @@ Restitution read_restitution(SceneReader& r) {
     Restitution e;
     e.particle = r.number("collisions.particle_restitution", e.particle, unit_interval());
     e.wall = r.number("collisions.wall_restitution", e.wall, unit_interval());
-    e.contact_duration = r.number("collisions.contact_duration", 1e-4, non_negative());
+    e.contact_duration =
+        r.number("collisions.contact_duration", e.contact_duration, non_negative());
     return e;
 }
 
 InitialState read_initial(SceneReader& r, const System& system) {
     InitialState s;
-    s.left_fraction[kSmall] = r.number("initial.small_left_fraction", 0.5, unit_interval());
-    s.left_fraction[kLarge] = r.number("initial.large_left_fraction", 0.5, unit_interval());
-    s.temperature = r.number("initial.temperature", 1.0, non_negative());
-    s.fill_height =
-        r.number("initial.fill_height", 0.0, {0.0, system.container.height, false, false});
-    s.seed = static_cast<std::uint64_t>(r.integer("initial.seed", 1, 0, 1L << 62));
+    s.left_fraction[kSmall] =
+        r.number("initial.small_left_fraction", s.left_fraction[kSmall], unit_interval());
+    s.left_fraction[kLarge] =
+        r.number("initial.large_left_fraction", s.left_fraction[kLarge], unit_interval());
+    s.temperature = r.number("initial.temperature", s.temperature, non_negative());
+    s.fill_height = r.number("initial.fill_height", s.fill_height,
+                             {0.0, system.container.height, false, false});
+    s.seed = static_cast<std::uint64_t>(
+        r.integer("initial.seed", static_cast<long>(s.seed), 0, 1L << 62));
     return s;
 }
 
@@ -75,10 +79,11 @@ Outputs read_outputs(SceneReader& r) {
     Outputs o;
     o.duration = r.number("output.duration", o.duration, positive());
     o.count_interval = r.number("output.count_interval", o.count_interval, non_negative());
-    o.frame_interval = r.number("output.frame_interval", 0.0, non_negative());
-    o.energy_interval = r.number("output.energy_interval", 0.0, non_negative());
-    o.checkpoint_interval = r.number("output.checkpoint_interval", 0.0, non_negative());
-    o.file = r.text("output.file", "");
+    o.frame_interval = r.number("output.frame_interval", o.frame_interval, non_negative());
+    o.energy_interval = r.number("output.energy_interval", o.energy_interval, non_negative());
+    o.checkpoint_interval =
+        r.number("output.checkpoint_interval", o.checkpoint_interval, non_negative());
+    o.file = r.text("output.file", o.file);
     return o;
 }
 
@@ -86,19 +91,20 @@ Outputs read_outputs(SceneReader& r) {
 
 Scene read_scene(SceneReader& r) {
     Scene scene;
-    scene.name = r.text("name", "scene");
+    scene.name = r.text("name", scene.name);
     scene.system.container = read_container(r);
-    scene.system.species[kSmall] = read_species(r, "small", {1.0, 1.0, 380});
-    scene.system.species[kLarge] = read_species(r, "large", {2.0, 8.0, 20});
+    for (int s : {kSmall, kLarge})
+        scene.system.species[s] =
+            read_species(r, s == kSmall ? "small" : "large", scene.system.species[s]);
     if (scene.system.particle_count() == 0)
         throw r.error("small.count", "the scene holds no spheres: give small.count or "
                                      "large.count > 0");
     scene.system.restitution = read_restitution(r);
     scene.system.drive = read_drive(r);
-    scene.system.gravity = r.number("gravity", 1.0, positive());
+    scene.system.gravity = r.number("gravity", scene.system.gravity, positive());
     scene.initial = read_initial(r, scene.system);
     scene.outputs = read_outputs(r);
-    scene.engine.cell_size = r.number("engine.cell_size", 0.0, non_negative());
+    scene.engine.cell_size = r.number("engine.cell_size", scene.engine.cell_size, non_negative());
     scene.engine.rebase_interval =
         r.number("engine.rebase_interval", scene.engine.rebase_interval, positive());
     const double largest = 2.0 * scene.system.max_radius();

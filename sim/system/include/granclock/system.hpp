@@ -55,9 +55,9 @@ struct Drive {
 };
 
 struct Restitution {
-    double particle = 0.9;       // particle-particle
-    double wall = 0.9;           // particle-wall (floor, walls, divider, ceiling)
-    double contact_duration = 0; // t_c of the TC model; 0 switches it off
+    double particle = 0.9;          // particle-particle
+    double wall = 0.9;              // particle-wall (floor, walls, divider, ceiling)
+    double contact_duration = 1e-4; // t_c of the TC model; 0 switches it off
 };
 
 struct System {
