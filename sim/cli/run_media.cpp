@@ -32,8 +32,6 @@ class PictureMedia final : public RunMedia {
             movie.enabled = true;
         }
         movie_settings_ = movie;
-        next_still_ = std::upper_bound(stills_.times.begin(), stills_.times.end(), -1.0) -
-                      stills_.times.begin();
     }
 
     double next_time() const override {
