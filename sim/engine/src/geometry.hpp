@@ -44,8 +44,6 @@ class ContainerGeometry {
     Vec3 side_wall_normal(int which) const;
     Vec3 divider_normal(int which, const Vec3& centre) const;
 
-    const Container& container() const { return c_; }
-
   private:
     double edge_contact(const Motion& m, double radius, double horizon, int edge, int& which) const;
     double corner_contact(const Motion& m, double radius, double from, double horizon,
