@@ -2,6 +2,8 @@
 add_subdirectory(system)   # plain physical description shared by all (header only)
 add_subdirectory(scene)    # TOML scenes -> System, with key checking and --set overrides
 add_subdirectory(engine)   # the event-driven simulator
+add_subdirectory(files)    # outputs written under a temporary name, renamed when complete
+add_subdirectory(hdf5)     # the HDF5 layer of the run files and the flux model's files
 add_subdirectory(runfile)  # HDF5 run files: parameters, counts, frames, checkpoints
 add_subdirectory(flux)     # the paper's flux model (ODEs) beside the simulator
 add_subdirectory(interrupt) # Ctrl-C as a request for a clean stop (runs and movies)

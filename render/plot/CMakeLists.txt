@@ -4,5 +4,5 @@ pkg_check_modules(CAIRO_PANGO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg
 add_library(granclock_plot src/axes.cpp src/plots.cpp src/canvas.cpp)
 target_include_directories(granclock_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granclock_plot PUBLIC granclock_image granclock_system
-                                     PRIVATE PkgConfig::CAIRO_PANGO)
+                                     PRIVATE granclock_files PkgConfig::CAIRO_PANGO)
 granclock_warnings(granclock_plot)

@@ -9,5 +9,5 @@ add_library(granclock_video src/ffmpeg.cpp src/movie_settings.cpp src/movie_writ
 target_include_directories(granclock_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granclock_video PUBLIC granclock_image granclock_plot granclock_scene granclock_interrupt
                                       Threads::Threads
-                                      PRIVATE PkgConfig::FFMPEG PkgConfig::GLIB)
+                                      PRIVATE granclock_files PkgConfig::FFMPEG PkgConfig::GLIB)
 granclock_warnings(granclock_video)

@@ -1,7 +1,6 @@
 # The paper's flux model: ODEs for the populations, their fixed points, attractors and
 # scans (Boost.Odeint for time integration), plus its output files (HDF5, CSV).
 find_package(Boost 1.74 REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json REQUIRED)
 
 # Boost 1.74's uBLAS (needed by the Rosenbrock stepper) does not compile as C++20.
@@ -16,5 +15,5 @@ add_library(granclock_flux src/model.cpp src/integrate.cpp src/attractor.cpp src
                            $<TARGET_OBJECTS:granclock_flux_stiff>)
 target_include_directories(granclock_flux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granclock_flux PUBLIC granclock_system granclock_scene nlohmann_json::nlohmann_json
-                                     PRIVATE Boost::boost HDF5::HDF5)
+                                     PRIVATE Boost::boost granclock_hdf5 granclock_files)
 granclock_warnings(granclock_flux)

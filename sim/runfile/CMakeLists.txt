@@ -1,13 +1,10 @@
 # HDF5 run files: parameters, counts, energies, frames, checkpoints.
-find_package(HDF5 REQUIRED COMPONENTS C)
-
-add_library(granclock_runfile src/hdf5_wrap.cpp src/run_layout.cpp src/run_writer.cpp
-                              src/run_reader.cpp)
+add_library(granclock_runfile src/run_layout.cpp src/run_writer.cpp src/run_reader.cpp)
 target_include_directories(granclock_runfile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The engine's types (EngineState, Counts, Energy, EventStats) and event_type_name.
 target_link_libraries(granclock_runfile PUBLIC granclock_engine granclock_scene granclock_system
-                                        PRIVATE hdf5::hdf5)
+                                        PRIVATE granclock_hdf5 granclock_files)
 granclock_warnings(granclock_runfile)
 
 if(GRANCLOCK_BENCH)

@@ -53,7 +53,7 @@ TEST_CASE("the time series reads back from HDF5 with its parameters", "[flux]") 
     const AttractorRun run = short_run(model);
     const std::string path = temp_path("series.h5");
     write_time_series(path, model, run);
-    CHECK_FALSE(std::filesystem::exists(path + ".tmp"));
+    CHECK_FALSE(std::filesystem::exists(path + ".partial"));
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     REQUIRE(file >= 0);
     const auto time = read_dataset(file, "/model/time");

@@ -55,7 +55,7 @@ TEST_CASE("an H.264 movie reads back with the codec, size, frame count and durat
     const auto folder = testing::scratch_folder("h264");
     const std::string path = (folder / "short.mp4").string();
     write_movie(path, small("libx264"), 48);
-    CHECK_FALSE(std::filesystem::exists(path + ".part"));
+    CHECK_FALSE(std::filesystem::exists(path + ".partial"));
     const MovieInfo info = read_movie(path);
     CHECK(info.codec == "h264");
     CHECK(info.container.find("mp4") != std::string::npos);
@@ -168,7 +168,7 @@ TEST_CASE("an encode interrupted by SIGINT leaves a playable file", "[video]") {
         _exit(writer.frames_written() > 0 ? 0 : 3);
     }
     // Wait until the child is encoding, then press Ctrl-C.
-    for (int i = 0; i < 400 && !std::filesystem::exists(path + ".part"); ++i)
+    for (int i = 0; i < 400 && !std::filesystem::exists(path + ".partial"); ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     kill(child, SIGINT);
@@ -176,7 +176,7 @@ TEST_CASE("an encode interrupted by SIGINT leaves a playable file", "[video]") {
     REQUIRE(waitpid(child, &status, 0) == child);
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 0);
-    CHECK_FALSE(std::filesystem::exists(path + ".part"));
+    CHECK_FALSE(std::filesystem::exists(path + ".partial"));
     const MovieInfo info = read_movie(path);
     CHECK(info.codec == "h264");
     CHECK(info.frames > 0);
@@ -196,7 +196,7 @@ TEST_CASE("bad encoder settings are clear errors and leave no file", "[video]") 
             CHECK_THAT(e.what(), Catch::Contains(path));
         }
         CHECK_FALSE(std::filesystem::exists(path));
-        CHECK_FALSE(std::filesystem::exists(path + ".part"));
+        CHECK_FALSE(std::filesystem::exists(path + ".partial"));
     };
     refused("a.mp4", small("h265"), "unknown codec 'h265'");
     refused("b.mp4", small("libx264", 321, 240), "odd");

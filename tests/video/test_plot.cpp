@@ -228,7 +228,7 @@ TEST_CASE("plot files: PDF, SVG and PNG by extension, written whole", "[plot]") 
     CHECK(be32(16) == 1500);
     CHECK(be32(20) == 1050);
     for (const auto& entry : std::filesystem::directory_iterator(folder))
-        CHECK(entry.path().extension() != ".part");
+        CHECK(entry.path().extension() != ".partial");
     CHECK_THROWS_AS(save_count_plot((folder / "counts.jpg").string(), series), InputError);
     CHECK_FALSE(std::filesystem::exists(folder / "counts.jpg"));
     std::filesystem::remove_all(folder);

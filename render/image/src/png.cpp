@@ -1,5 +1,6 @@
 #include "granclock/png.hpp"
 
+#include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
 
 #include <png.h>
@@ -27,17 +28,15 @@ Image read_png(const std::string& path) {
 }
 
 void write_png(const Image& image, const std::string& path) {
-    const std::filesystem::path target(path);
-    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-    const std::string partial = path + ".partial";
-    png_image png{};
-    png.version = PNG_IMAGE_VERSION;
-    png.width = static_cast<png_uint_32>(image.width);
-    png.height = static_cast<png_uint_32>(image.height);
-    png.format = PNG_FORMAT_RGBA;
-    if (!png_image_write_to_file(&png, partial.c_str(), 0, image.rgba.data(), 0, nullptr))
-        throw RunError(partial + ": cannot write PNG (" + png.message + ")");
-    std::filesystem::rename(partial, path);
+    write_atomically(path, [&](const std::string& partial) {
+        png_image png{};
+        png.version = PNG_IMAGE_VERSION;
+        png.width = static_cast<png_uint_32>(image.width);
+        png.height = static_cast<png_uint_32>(image.height);
+        png.format = PNG_FORMAT_RGBA;
+        if (!png_image_write_to_file(&png, partial.c_str(), 0, image.rgba.data(), 0, nullptr))
+            throw RunError(partial + ": cannot write PNG (" + png.message + ")");
+    });
 }
 
 } // namespace granclock

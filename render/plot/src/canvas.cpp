@@ -1,12 +1,12 @@
 #include "drawing.hpp"
 
+#include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -158,15 +158,10 @@ cairo_surface_t* create_file_surface(const std::string& kind, const std::string&
                                       int(size.height_pt * scale + 0.5));
 }
 
-// Draws at print size into the file the extension names, then renames it into place.
-void save_figure(const std::string& path, FigureSize size, const Drawing& drawing) {
-    const std::string kind = std::filesystem::path(path).extension().string();
-    if (kind != ".pdf" && kind != ".svg" && kind != ".png")
-        throw InputError(path + ": plot files are .pdf, .svg or .png, not '" + kind + "'");
-    if (!(size.width_pt > 0 && size.height_pt > 0))
-        throw InputError(path + ": figure size must be positive");
-    const std::string temp = path + ".part";
-    cairo_surface_t* surface = create_file_surface(kind, temp, size);
+// Draws at print size into `partial`, in the format the final path's extension names.
+void draw_figure(const std::string& kind, const std::string& partial, FigureSize size,
+                 const Drawing& drawing) {
+    cairo_surface_t* surface = create_file_surface(kind, partial, size);
     cairo_t* cr = cairo_create(surface);
     const double scale = units_per_point(kind);
     const Rect page{0, 0, size.width_pt * scale, size.height_pt * scale};
@@ -178,16 +173,23 @@ void save_figure(const std::string& path, FigureSize size, const Drawing& drawin
         drawing(cr, text, style, page);
     }
     cairo_destroy(cr);
-    cairo_status_t status =
-        kind == ".png" ? cairo_surface_write_to_png(surface, temp.c_str()) : CAIRO_STATUS_SUCCESS;
+    cairo_status_t status = kind == ".png" ? cairo_surface_write_to_png(surface, partial.c_str())
+                                           : CAIRO_STATUS_SUCCESS;
     cairo_surface_finish(surface);
     if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);
-    if (status != CAIRO_STATUS_SUCCESS) {
-        std::remove(temp.c_str());
-        throw RunError(path + ": cannot write the plot: " + cairo_status_to_string(status));
-    }
-    std::filesystem::rename(temp, path);
+    if (status != CAIRO_STATUS_SUCCESS)
+        throw RunError(partial + ": cannot write the plot: " + cairo_status_to_string(status));
+}
+
+void save_figure(const std::string& path, FigureSize size, const Drawing& drawing) {
+    const std::string kind = std::filesystem::path(path).extension().string();
+    if (kind != ".pdf" && kind != ".svg" && kind != ".png")
+        throw InputError(path + ": plot files are .pdf, .svg or .png, not '" + kind + "'");
+    if (!(size.width_pt > 0 && size.height_pt > 0))
+        throw InputError(path + ": figure size must be positive");
+    write_atomically(
+        path, [&](const std::string& partial) { draw_figure(kind, partial, size, drawing); });
 }
 
 } // namespace

@@ -1,3 +1,4 @@
+#include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/video.hpp"
 
@@ -87,7 +88,7 @@ EncoderFramePtr FrameConverter::convert(const Image& image) {
 }
 
 struct MovieWriter::Impl {
-    std::string path, temp;
+    std::string path, partial;
     EncoderSettings settings;
     ffmpeg::OutputFormat format;
     ffmpeg::CodecContext codec;
@@ -136,11 +137,12 @@ void MovieWriter::Impl::open() {
     std::call_once(quiet, [] { av_log_set_level(AV_LOG_ERROR); });
     if (auto problem = check_encoder_settings(settings, path))
         throw InputError(path + ": " + problem->field + ": " + problem->message);
-    temp = path + ".part";
-    // The container follows the final name: the temporary one's extension says nothing.
+    make_parent_folders(path);
+    partial = partial_path(path);
+    // The container follows the final name: the partial one's extension says nothing.
     const AVOutputFormat* container = av_guess_format(nullptr, path.c_str(), nullptr);
     AVFormatContext* raw = nullptr;
-    ffmpeg::check(avformat_alloc_output_context2(&raw, container, nullptr, temp.c_str()),
+    ffmpeg::check(avformat_alloc_output_context2(&raw, container, nullptr, partial.c_str()),
                   path + ": cannot set up the container");
     format.reset(raw);
     open_encoder(container);
@@ -150,8 +152,8 @@ void MovieWriter::Impl::open() {
                   path + ": cannot describe the video stream");
     stream->time_base = codec->time_base;
     stream->avg_frame_rate = codec->framerate;
-    ffmpeg::check(avio_open(&format->pb, temp.c_str(), AVIO_FLAG_WRITE),
-                  temp + ": cannot open for writing");
+    ffmpeg::check(avio_open(&format->pb, partial.c_str(), AVIO_FLAG_WRITE),
+                  partial + ": cannot open for writing");
     // MP4: the index goes to the front when finished, so that browsers start at once.
     AVDictionary* options = nullptr;
     if (std::filesystem::path(path).extension() == ".mp4")
@@ -180,13 +182,13 @@ void MovieWriter::Impl::finish() {
     send(nullptr);
     ffmpeg::check(av_write_trailer(format.get()), path + ": cannot finish the file");
     ffmpeg::check(avio_closep(&format->pb), path + ": cannot close the file");
-    std::filesystem::rename(temp, path);
+    commit_file(partial, path);
 }
 
 void MovieWriter::Impl::abandon() noexcept {
     if (!format || format->pb == nullptr) return;
     avio_closep(&format->pb);
-    std::remove(temp.c_str());
+    discard_file(partial);
 }
 
 MovieWriter::MovieWriter(const std::string& path, const EncoderSettings& settings)

@@ -1,8 +1,8 @@
 // The run file's layout (docs/runfile.md), shared by the writer and the reader.
 #pragma once
 
+#include "granclock/hdf5_wrap.hpp"
 #include "granclock/runfile.hpp"
-#include "hdf5_wrap.hpp"
 
 #include <vector>
 

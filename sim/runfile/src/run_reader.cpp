@@ -1,3 +1,4 @@
+#include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/runfile.hpp"
 #include "run_layout.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 std::string existing_run_file(const std::string& path) {
     if (std::filesystem::exists(path)) return path;
-    const std::string partial = path + ".partial";
+    const std::string partial = partial_path(path);
     if (std::filesystem::exists(partial)) return partial;
     throw InputError(path + ": no such run file");
 }

@@ -1,3 +1,4 @@
+#include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/runfile.hpp"
 #include "run_layout.hpp"
@@ -18,16 +19,6 @@ constexpr std::size_t kBufferedSamples = 8192;
 
 static_assert(sizeof(int) == sizeof(std::int32_t), "counts are stored as int32");
 
-void make_parent_folders(const std::string& path) {
-    const fs::path parent = fs::path(path).parent_path();
-    if (parent.empty()) return;
-    std::error_code error;
-    fs::create_directories(parent, error);
-    if (error)
-        throw RunError(path + ": cannot make the folder " + parent.string() + " (" +
-                       error.message() + ")");
-}
-
 } // namespace
 
 struct RunWriter::Impl {
@@ -40,7 +31,7 @@ struct RunWriter::Impl {
     };
 
     Impl(RunHeader run_header, const std::string& path)
-        : header(std::move(run_header)), final_path(path), partial_path(path + ".partial") {}
+        : header(std::move(run_header)), final_path(path), partial_file(partial_path(path)) {}
     Impl(const Impl&) = delete;
     Impl& operator=(const Impl&) = delete;
     ~Impl();
@@ -56,7 +47,7 @@ struct RunWriter::Impl {
 
     RunHeader header;
     std::string final_path;
-    std::string partial_path;
+    std::string partial_file;
     std::optional<OpenFile> file;
     std::vector<Counts> pending_counts;
     std::vector<Energy> pending_energy;
@@ -128,7 +119,7 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
     auto impl = std::make_unique<Impl>(header, path);
     make_parent_folders(path);
     try {
-        h5::Group root = h5::Group::create_file(impl->partial_path);
+        h5::Group root = h5::Group::create_file(impl->partial_file);
         runfile::write_header(root, header);
         Series counts = Series::create(root, Series::counts_spec());
         Series energy = Series::create(root, Series::energy_spec());
@@ -137,9 +128,7 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
         impl->file.emplace(Impl::OpenFile{std::move(root), std::move(counts), std::move(energy),
                                           std::move(frames)});
     } catch (...) {
-        // Nothing worth keeping was written yet.
-        std::error_code ignored;
-        fs::remove(impl->partial_path, ignored);
+        discard_file(impl->partial_file); // nothing worth keeping was written yet
         throw;
     }
     return RunWriter(std::move(impl));
@@ -147,7 +136,7 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
 
 RunWriter RunWriter::resume(const std::string& path) {
     h5::QuietErrors quiet;
-    const std::string partial = path + ".partial";
+    const std::string partial = partial_path(path);
     const bool finished = fs::exists(path);
     if (!finished && !fs::exists(partial)) throw InputError(path + ": no such run file");
     const std::string source = finished ? path : partial;
@@ -200,7 +189,7 @@ void RunWriter::append_frame(const FrameData& frame) {
     Series& frames = impl_->open_file().frames;
     const std::size_t n = impl_->particles();
     if (frame.positions.size() != 3 * n)
-        throw RunError(impl_->partial_path + ": /frames/positions: a frame of " +
+        throw RunError(impl_->partial_file + ": /frames/positions: a frame of " +
                        std::to_string(frame.positions.size()) + " coordinates for " +
                        std::to_string(n) + " spheres (3 each)");
     frames.column(runfile::kFrameTime).append(&frame.time, 1);
@@ -212,7 +201,7 @@ void RunWriter::write_checkpoint(const EngineState& state) {
     h5::QuietErrors quiet;
     Impl::OpenFile& file = impl_->open_file();
     if (state.species.size() != impl_->particles())
-        throw RunError(impl_->partial_path + ": /checkpoint: a state of " +
+        throw RunError(impl_->partial_file + ": /checkpoint: a state of " +
                        std::to_string(state.species.size()) + " spheres for a run of " +
                        std::to_string(impl_->particles()));
     // Series first, so that the file is consistent up to the checkpoint's time.
@@ -232,11 +221,7 @@ void RunWriter::finish() {
     impl_->flush_pending();
     file.root.flush_file();
     impl_->file.reset(); // closes every handle, so the file on disk is complete
-    std::error_code error;
-    fs::rename(impl_->partial_path, impl_->final_path, error);
-    if (error)
-        throw RunError(impl_->partial_path + ": cannot rename it to " + impl_->final_path + " (" +
-                       error.message() + ")");
+    commit_file(impl_->partial_file, impl_->final_path);
 }
 
 const RunHeader& RunWriter::header() const {

@@ -11,8 +11,9 @@ namespace granclock {
 // Throws InputError naming the file when it is missing or not a readable PNG.
 Image read_png(const std::string& path);
 
-// Writes `image` as an 8-bit RGBA PNG: to `path + ".partial"` first, renamed when
-// complete; missing parent folders are made. Throws RunError when it cannot be written.
+// Writes `image` as an 8-bit RGBA PNG: to its partial path first (atomic_file.hpp),
+// renamed when complete; missing parent folders are made. Throws RunError when it
+// cannot be written.
 void write_png(const Image& image, const std::string& path);
 
 } // namespace granclock

@@ -94,8 +94,8 @@ class FrameConverter {
     std::unique_ptr<Impl> impl_;
 };
 
-// Encodes RGBA images, one per frame, into `path` (written as path + ".part" and
-// renamed by finish()). The destructor finishes too, so that every way out of a scope,
+// Encodes RGBA images, one per frame, into `path` (written as path + ".partial" and
+// renamed by finish(); missing parent folders are made). The destructor finishes too, so that every way out of a scope,
 // an exception included, leaves a playable file of the frames written so far.
 class MovieWriter {
   public:

@@ -32,7 +32,7 @@ nlohmann::json to_json(const Scan& s);
 
 // ---- Files ----------------------------------------------------------------------------
 // The time series of a run: HDF5 (group /model) unless the path ends in .csv. Written to
-// PATH.tmp and renamed when complete.
+// PATH.partial and renamed when complete.
 void write_time_series(const std::string& path, const FluxModel& model, const AttractorRun& run);
 
 // The data of the paper's Fig. 3 in the n_{1r}-n_{2r} plane: the vector field

@@ -1,6 +1,7 @@
 // Small RAII layer over the HDF5 C API: owned identifiers, groups with attributes, and
 // datasets of rows that grow along their first dimension. Every failure becomes a
-// RunError naming the file and the object.
+// RunError naming the file and the object. Shared by the libraries that write HDF5
+// files (run files, the flux model's files); not part of their public headers.
 #pragma once
 
 #include <hdf5.h>
@@ -107,6 +108,7 @@ class Dataset {
     static Dataset create_rows(const Group& parent, const std::string& name, hid_t type,
                                const std::vector<hsize_t>& row_shape, const RowStorage& storage);
     // Fixed shape, contiguous; rewritten in place when it exists with the same shape.
+    // A shape with no elements makes an empty dataset and `data` is not read.
     template <class T>
     static void write_array(const Group& parent, const std::string& name,
                             const std::vector<hsize_t>& shape, const T* data) {

@@ -1,4 +1,4 @@
-#include "hdf5_wrap.hpp"
+#include "granclock/hdf5_wrap.hpp"
 
 #include "granclock/errors.hpp"
 
@@ -326,6 +326,8 @@ hsize_t Dataset::row_size() const {
 }
 
 void Dataset::write_all_raw(const void* data, hid_t type) const {
+    // An empty std::vector's data() may be null, which HDF5 refuses even for no elements.
+    if (std::accumulate(shape_.begin(), shape_.end(), hsize_t{1}, std::multiplies<>()) == 0) return;
     check(H5Dwrite(handle_.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file_, path_,
           "cannot write the dataset");
 }

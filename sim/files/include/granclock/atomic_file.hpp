@@ -1,0 +1,29 @@
+// Every output (run files, model files, pictures, plots, movies) is written under one
+// temporary name beside its final path and renamed into place once complete, so that
+// the final path holds either nothing, the previous version or a whole file.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace granclock {
+
+// Where `final_path` is written until it is complete: `final_path + ".partial"`.
+std::string partial_path(const std::string& final_path);
+
+// Makes the missing folders above `final_path`; throws RunError naming the folder.
+void make_parent_folders(const std::string& final_path);
+
+// Renames the complete `partial` to `final_path`, replacing what was there; throws
+// RunError naming both files.
+void commit_file(const std::string& partial, const std::string& final_path);
+
+// Removes a partial file that will not be completed; a missing one is no error.
+void discard_file(const std::string& partial) noexcept;
+
+// The three steps for an output written in one go: makes the folders, calls `fill` with
+// the partial path, commits it; when `fill` throws, discards the partial file.
+void write_atomically(const std::string& final_path,
+                      const std::function<void(const std::string& partial)>& fill);
+
+} // namespace granclock
