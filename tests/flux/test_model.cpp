@@ -1,5 +1,6 @@
-// The flux function against SPEC's formulas, the Jacobian against finite differences,
-// the fixed points against the model's symmetries, and the input checks.
+// The flux function against the paper's formulas (docs/physics.md), the Jacobian
+// against finite differences, the fixed points against the model's symmetries, and the
+// input checks.
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
 
@@ -17,8 +18,8 @@ FluxModel paper_model(double D) {
     return FluxModel(parameters_of(System{}, D));
 }
 
-// SPEC's mu and F_i written out directly, as an independent reference.
-double spec_mu(const Parameters& p, double N1, double N2) {
+// mu and F_i as docs/physics.md writes them, spelt out as an independent reference.
+double reference_mu(const Parameters& p, double N1, double N2) {
     const double N[] = {N1, N2};
     double S = 0, M = 0;
     for (int k = 0; k < 2; ++k) {
@@ -32,8 +33,8 @@ double spec_mu(const Parameters& p, double N1, double N2) {
     return 8 * p.omega * p.omega * M * M / (S * S);
 }
 
-double spec_outflow(const Parameters& p, int i, double N1, double N2) {
-    const double e = p.restitution, m = p.species[i].mass, mu = spec_mu(p, N1, N2);
+double reference_outflow(const Parameters& p, int i, double N1, double N2) {
+    const double e = p.restitution, m = p.species[i].mass, mu = reference_mu(p, N1, N2);
     const double K = p.hole_width * p.floor_speed / (8 * std::sqrt(2.0) * p.omega * (1 - e * e));
     const double eta = p.hole_height / p.hole_bottom;
     return K * (i == 0 ? N1 : N2) * std::sqrt(mu / m) * std::exp(-p.D * m / mu) *
@@ -48,13 +49,14 @@ TEST_CASE("mu of one species is m Omega^2 / (N^2 r^4)", "[flux]") {
     CHECK(model.mu(0, 30) == Approx(8.0 * 2500 * 2500 / (900.0 * 16)).epsilon(1e-12));
 }
 
-TEST_CASE("mu and F_i of a mixture follow SPEC's formulas", "[flux]") {
+TEST_CASE("mu and F_i of a mixture follow the paper's formulas", "[flux]") {
     const FluxModel model = paper_model(144);
     const Parameters& p = model.parameters();
     for (auto [N1, N2] : {std::pair{190.0, 10.0}, {10.0, 19.0}, {379.0, 0.5}}) {
-        CHECK(model.mu(N1, N2) == Approx(spec_mu(p, N1, N2)).epsilon(1e-12));
+        CHECK(model.mu(N1, N2) == Approx(reference_mu(p, N1, N2)).epsilon(1e-12));
         for (int i : {0, 1})
-            CHECK(model.outflow(i, N1, N2) == Approx(spec_outflow(p, i, N1, N2)).epsilon(1e-10));
+            CHECK(model.outflow(i, N1, N2) ==
+                  Approx(reference_outflow(p, i, N1, N2)).epsilon(1e-10));
     }
 }
 

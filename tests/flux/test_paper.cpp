@@ -1,4 +1,4 @@
-// What the paper reports for its flux model at Psi = 19, N = 400 (Figs. 2 and 3, SPEC).
+// What the paper reports for its flux model at Psi = 19, N = 400 (Figs. 2 and 3).
 #include "granclock/flux.hpp"
 
 #include <catch2/catch.hpp>

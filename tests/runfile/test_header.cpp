@@ -98,7 +98,8 @@ TEST_CASE("every scene key is stored under /parameters with the scene's value", 
     for (const std::string& name : stored) {
         INFO(name);
         if (name == "drive.floor_speed") {
-            // SPEC: the scene's vb is in units of sqrt(4 g r1); the floor moves at 2 vb.
+            // The scene's vb is the paper's V_b, in units of sqrt(4 g r1); the floor moves
+            // at 2 vb (docs/physics.md).
             CHECK(number_attribute(parameters, name) == 2.0 * std::stod(expected.at("drive.vb")));
             continue;
         }

@@ -1,5 +1,6 @@
-// What state a run's count series shows (SPEC: HOM, ASC, OSC, d-OSC, s-HOM), from the
-// fractions n_{i,l}(t) after a transient, with the period when it oscillates.
+// What state a run's count series shows (the paper's HOM, ASC, OSC, d-OSC, s-HOM;
+// docs/physics.md), from the fractions n_{i,l}(t) after a transient, with the period
+// when it oscillates.
 #pragma once
 
 #include "granclock/simulator.hpp"
