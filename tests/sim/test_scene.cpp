@@ -24,6 +24,18 @@ void require_refused(const std::string& text, const std::string& key, const std:
     CHECK_THROWS_WITH(read(text, sets), Contains("test.toml") && Contains(key) && Contains(what));
 }
 
+// A scene file as a program reads it: the simulator's tables, the tables of the parts
+// this test does not link (the flux model, the renderer, movies) set aside, and then
+// finish(), which is what refuses a key nobody read.
+Scene read_file(const std::filesystem::path& path, const std::vector<std::string>& sets = {}) {
+    SceneReader reader = SceneReader::from_file(path.string(), sets);
+    Scene scene = read_scene(reader);
+    for (const char* table : {"model", "camera", "colours", "movie", "stills"})
+        reader.skip(table);
+    reader.finish();
+    return scene;
+}
+
 } // namespace
 
 TEST_CASE("the default scene reads with the paper's values", "[scene]") {
@@ -41,11 +53,24 @@ TEST_CASE("every scene in scenes/ reads and checks", "[scene]") {
     for (const auto& entry : std::filesystem::directory_iterator(GRANCLOCK_SOURCE_DIR "/scenes")) {
         if (entry.path().extension() != ".toml") continue;
         INFO(entry.path());
-        SceneReader reader = SceneReader::from_file(entry.path().string());
-        CHECK_NOTHROW(read_scene(reader));
+        CHECK_NOTHROW(read_file(entry.path()));
+        // The same reading refuses a misspelt key in the same file, so the check above
+        // would catch one.
+        CHECK_THROWS_WITH(read_file(entry.path(), {"initial.sede=2"}),
+                          Contains("initial.sede") && Contains("unknown key"));
         ++n;
     }
     CHECK(n >= 6);
+}
+
+TEST_CASE("a misspelt key passes read_scene and is refused by finish()", "[scene]") {
+    // Why every test that reads a scene ends with finish(): read_scene takes the keys it
+    // knows and falls back on defaults for the rest, so a misspelt key would go unseen.
+    SceneReader reader("[drive]\nkind = \"zero-amplitude\"\nvbb = 0.5\n", "test.toml");
+    const Scene scene = read_scene(reader);
+    CHECK(scene.system.drive.vb != 0.5); // the misspelt value was not taken
+    CHECK_THROWS_WITH(reader.finish(),
+                      Contains("test.toml") && Contains("drive.vbb") && Contains("unknown key"));
 }
 
 TEST_CASE("bad scenes are refused with the file, the key and what is allowed", "[scene]") {
