@@ -72,23 +72,76 @@ TEST_CASE("a ball aimed at a vertical edge hits it at the analytic time", "[sing
     CHECK(sim.velocity_of(0)[1] == Approx(2.0));
 }
 
-TEST_CASE("a ball aimed at a corner touches it at the analytic time and point", "[single-ball]") {
+TEST_CASE("balls aimed at the hole's corners touch them at the analytic time and point",
+          "[single-ball]") {
+    // With a convex hole in a wall of no thickness, a sphere touches a corner only when
+    // its centre's projection falls on the corner at the moment it reaches the wall's
+    // plane; the face, both edges and the corner then give the same contact (normal
+    // along x), and round-off decides which one the engine records. One aim would test
+    // whichever won its tie, so many aims are thrown at all four corners from both
+    // sides: every contact must come at the analytic time with the analytic rebound,
+    // and some must be recorded as corners, so that the corner's own prediction and
+    // normal are exercised.
     const Container box;
-    const double r = 1.0, speed = 4.0;
-    // Flying along x with its centre's projection on the corner (y_min, z_min); the
-    // climb exactly cancels gravity's drop at the contact time.
-    const double t_contact = (box.divider_x() - r - 30.0) / speed;
-    const double vz = 0.5 * t_contact;
-    Simulator sim =
-        one_ball(plain_system(1, 1), {30.0, box.hole_y_min(), box.hole_z_min()}, {speed, 0, vz});
-    REQUIRE(run_until_event(
-        sim, {EventType::HoleEdge, EventType::DividerFace, EventType::HoleCorner}, 10));
-    CHECK(sim.time() == Approx(t_contact).epsilon(1e-12));
-    const auto x = sim.position_of(0);
-    CHECK(x[0] + r == Approx(box.divider_x()).epsilon(1e-12)); // touching point: the corner
-    CHECK(x[1] == Approx(box.hole_y_min()));
-    CHECK(x[2] == Approx(box.hole_z_min()).epsilon(1e-10));
-    CHECK(sim.velocity_of(0)[0] == Approx(-speed));
+    const double r = 1.0;
+    struct First {
+        bool seen = false;
+        Simulator::CollisionRecord record{};
+    };
+    const auto frac = [](double v) { return v - std::floor(v); };
+    int corners = 0, aims = 0;
+    for (int corner = 0; corner < 4; ++corner)
+        for (const double side : {1.0, -1.0}) // +1: from the left compartment
+            for (int k = 0; k < 128; ++k, ++aims) {
+                // Quasi-random speeds and flight times (the same on every platform).
+                const double flight = 2.0 + 2.0 * frac(k * 0.41421356237);
+                const std::array<double, 3> v_at{side * (1.0 + 3.0 * frac(k * 0.6180339887)),
+                                                 1.6 * (frac(k * 0.7548776662) - 0.5),
+                                                 1.6 * (frac(k * 0.5698402910) - 0.5)};
+                const std::array<double, 3> at{box.divider_x() - side * r,
+                                               (corner & 1) ? box.hole_y_max() : box.hole_y_min(),
+                                               (corner & 2) ? box.hole_z_max() : box.hole_z_min()};
+                // Integrated back under gravity from the contact state to the start.
+                const std::array<double, 3> x0{at[0] - v_at[0] * flight, at[1] - v_at[1] * flight,
+                                               at[2] - v_at[2] * flight - 0.5 * flight * flight};
+                const std::array<double, 3> v0{v_at[0], v_at[1], v_at[2] + flight};
+                Simulator sim = one_ball(plain_system(1, 1), x0, v0);
+                First first;
+                sim.set_collision_observer(
+                    [](const Simulator::CollisionRecord& c, void* user) {
+                        auto& f = *static_cast<First*>(user);
+                        if (!f.seen) f = {true, c};
+                    },
+                    &first);
+                INFO("corner " << corner << ", side " << side << ", aim " << k);
+                REQUIRE(run_until_event(sim,
+                                        {EventType::HoleEdge, EventType::DividerFace,
+                                         EventType::HoleCorner, EventType::Floor,
+                                         EventType::SideWall, EventType::Ceiling},
+                                        2 * flight));
+                REQUIRE(first.seen);
+                const auto& c = first.record;
+                const bool divider = c.type == EventType::DividerFace ||
+                                     c.type == EventType::HoleEdge ||
+                                     c.type == EventType::HoleCorner;
+                CHECK(divider);
+                CHECK(c.time == Approx(flight).epsilon(1e-11));
+                CHECK(c.normal[0] == Approx(-side).margin(1e-6));
+                // Elastic, normal along x: v_x reverses, the rest is kept.
+                CHECK(c.va_after[0] == Approx(-v_at[0]).epsilon(1e-9));
+                CHECK(c.va_after[1] == Approx(v_at[1]).margin(1e-9));
+                CHECK(c.va_after[2] == Approx(v_at[2]).margin(1e-9));
+                const auto x = sim.position_of(0);
+                CHECK(x[0] == Approx(at[0]).epsilon(1e-11));
+                CHECK(x[1] == Approx(at[1]).epsilon(1e-11));
+                CHECK(x[2] == Approx(at[2]).epsilon(1e-11));
+                if (c.type == EventType::HoleCorner) {
+                    CHECK(sim.stats().of(EventType::HoleCorner) == 1);
+                    ++corners;
+                }
+            }
+    INFO(corners << " of " << aims << " contacts recorded as corners");
+    CHECK(corners > 0);
 }
 
 TEST_CASE("a ball thrown through the middle of the hole passes untouched", "[single-ball]") {
