@@ -90,13 +90,32 @@ void write_event_counts(const h5::Group& group, const EventStats& stats) {
     group.set_number<std::uint64_t>("stale", stats.stale);
 }
 
+// By name, so that adding or removing an event type never makes a file unreadable: a
+// count the file lacks is 0 and a name this version does not know is left alone.
+std::uint64_t count_or_zero(const h5::Group& group, const std::string& name) {
+    return group.has_attribute(name) ? group.number<std::uint64_t>(name) : 0;
+}
+
 EventStats read_event_counts(const h5::Group& group) {
     EventStats stats;
     for (int type = 0; type < kEventTypeCount; ++type)
-        stats.count[type] = group.number<std::uint64_t>(event_name(type));
-    stats.stale = group.number<std::uint64_t>("stale");
+        stats.count[type] = count_or_zero(group, event_name(type));
+    stats.stale = count_or_zero(group, "stale");
     return stats;
 }
+
+struct FormatVersion {
+    std::int64_t major, minor;
+    std::string text() const { return std::to_string(major) + "." + std::to_string(minor); }
+};
+
+// Files written before the minor number existed are minor 0.
+FormatVersion format_version(const h5::Group& root) {
+    return {root.number<std::int64_t>("format_version"),
+            root.has_attribute("format_minor") ? root.number<std::int64_t>("format_minor") : 0};
+}
+
+constexpr FormatVersion kOurs{kFormatMajor, kFormatMinor};
 
 } // namespace
 
@@ -110,12 +129,20 @@ h5::Group open_run_file(const std::string& path, bool writable) {
     const std::string format = root.text("format");
     if (format != kFormat)
         throw InputError(path + ": not a granclock run file (format is \"" + format + "\")");
-    const auto version = root.number<std::int64_t>("format_version");
-    if (version > kFormatVersion)
-        throw InputError(path + ": run file format version " + std::to_string(version) +
-                         " is newer than this granclock reads (" + std::to_string(kFormatVersion) +
-                         ")");
+    const FormatVersion theirs = format_version(root);
+    if (theirs.major > kOurs.major)
+        throw InputError(path + ": run file format " + theirs.text() +
+                         " is newer than this granclock reads (" + kOurs.text() +
+                         "); upgrade granclock");
     return root;
+}
+
+void check_extendable(const h5::Group& root) {
+    const FormatVersion theirs = format_version(root);
+    if (theirs.major == kOurs.major && theirs.minor > kOurs.minor)
+        throw InputError(root.file() + ": run file format " + theirs.text() +
+                         " is newer than this granclock writes (" + kOurs.text() +
+                         "); upgrade granclock to resume it");
 }
 
 void write_header(const h5::Group& root, const RunHeader& header) {
@@ -125,7 +152,8 @@ void write_header(const h5::Group& root, const RunHeader& header) {
                                     " species for a scene of " + std::to_string(particles) +
                                     " spheres");
     root.set_text("format", kFormat);
-    root.set_number("format_version", kFormatVersion);
+    root.set_number("format_version", kFormatMajor);
+    root.set_number("format_minor", kFormatMinor);
     root.set_text("program_version", header.program_version);
     root.set_text("scene_source", header.scene_source);
     root.set_text("scene_name", header.scene.name);

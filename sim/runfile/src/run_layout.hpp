@@ -9,11 +9,17 @@
 namespace granclock::runfile {
 
 inline constexpr const char* kFormat = "granclock-run";
-inline constexpr std::int64_t kFormatVersion = 1;
+// The layout's version, major.minor (docs/runfile.md): a reader reads every minor of its
+// major, older and newer, since a minor only adds what older readers may ignore.
+inline constexpr std::int64_t kFormatMajor = 1;
+inline constexpr std::int64_t kFormatMinor = 0;
 
 // Opens a file and checks that it is a granclock run file this version reads; throws
 // InputError naming the file otherwise.
 h5::Group open_run_file(const std::string& path, bool writable);
+// Throws InputError unless this version may extend the file: it would leave out what a
+// newer minor adds, and a resumed run would end with an inconsistent file.
+void check_extendable(const h5::Group& root);
 
 // Root attributes, /parameters and /particles.
 void write_header(const h5::Group& root, const RunHeader& header);

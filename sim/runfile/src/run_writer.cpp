@@ -143,6 +143,7 @@ RunWriter RunWriter::resume(const std::string& path) {
     RunHeader header;
     {
         const h5::Group root = runfile::open_run_file(source, false);
+        runfile::check_extendable(root);
         if (!runfile::has_checkpoint(root))
             throw InputError(source + ": no checkpoint to resume from");
         header = runfile::read_header(root);
