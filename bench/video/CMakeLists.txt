@@ -1,9 +1,9 @@
 # End-to-end movie speed and the CPU time of each stage (1920x1080, x264 veryfast): the
 # default scene simulated, rendered, plotted and encoded, live through the program's own
-# MovieRecorder (granclock_movie_recorder), and the PNG + ffmpeg route beside it.
+# MovieRecorder (granclock_capture), and the PNG + ffmpeg route beside it.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(bench_movie bench_movie.cpp)
-target_link_libraries(bench_movie PRIVATE granclock_movie_recorder granclock_engine granclock_scene
+target_link_libraries(bench_movie PRIVATE granclock_capture granclock_engine granclock_scene
                                           PkgConfig::BENCH_CAIRO)
 granclock_warnings(bench_movie)

@@ -7,14 +7,15 @@
 // encoding. The live movie of `granclock run --movie` is then timed end to end with the
 // program's own MovieRecorder fed by a Simulator; a synthetic 3D view (moving
 // rectangles) isolates the plotting and encoding part and drives the PNG + ffmpeg route.
-#include "movie_recorder.hpp"
-
+#include "granclock/capture.hpp"
 #include "granclock/movie_frame.hpp"
 #include "granclock/movie_pipeline.hpp"
 #include "granclock/render.hpp"
 #include "granclock/render_scene.hpp"
+#include "granclock/samplers.hpp"
 #include "granclock/scene.hpp"
 #include "granclock/simulator.hpp"
+#include "granclock/trajectories.hpp"
 #include "granclock/video.hpp"
 
 #include <cairo.h>
@@ -184,30 +185,22 @@ struct DefaultScene {
     }
 };
 
-// `granclock run --movie` without the run file: a Simulator feeding a MovieRecorder
-// (counts at the scene's count interval, a frame at each movie frame interval).
+// `granclock run --movie` without the run file: the run loop over a Simulator with a
+// count sampler (at the scene's count interval) and the movie sampler.
 double live_movie_fps(const DefaultScene& d, const Setup& s, int frames) {
     MovieSettings movie = d.movie;
     movie.file = (s.folder / "live.mp4").string();
     movie.encoder = s.encoder;
     Simulator sim(d.scene.system, d.scene.engine, d.scene.initial);
-    const std::vector<std::uint8_t> species = sim.species();
-    const double count_interval = d.scene.outputs.count_interval;
+    SimulatedTrajectory trajectory(sim);
     const double start = wall_seconds();
-    cli::MovieRecorder recorder(movie, d.view, d.scene, species);
-    recorder.on_counts(sim.counts());
-    double next_count = count_interval;
-    std::vector<float> positions;
-    for (int k = 0; k < frames;) {
-        const double t = std::min(next_count, recorder.next_time());
-        if (t > sim.time()) sim.advance_to(t);
-        if (next_count <= t) recorder.on_counts(sim.counts()), next_count += count_interval;
-        if (recorder.next_time() <= t) {
-            sim.positions(positions);
-            recorder.add(t, positions, {}, sim.floor_height());
-            ++k;
-        }
-    }
+    CountSampler counts(sim, Schedule(d.scene.outputs.count_interval, 0, true), nullptr);
+    MovieSampler recorder(movie, d.view, d.scene);
+    Sampler* const samplers[] = {&counts, &recorder};
+    RunLog log;
+    LoopOptions options;
+    options.end = (frames - 1) * movie.frame_interval;
+    run_loop(trajectory, samplers, log, options);
     recorder.finish();
     return frames / (wall_seconds() - start);
 }

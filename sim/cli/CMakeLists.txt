@@ -4,24 +4,19 @@ find_package(nlohmann_json REQUIRED)
 set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp)
 if(GRANCLOCK_WITH_RENDER)
   list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp run_media.cpp)
-  # Filming frames (live or stored): shared by the program and the movie benchmark.
-  add_library(granclock_movie_recorder STATIC movie_recorder.cpp)
-  target_include_directories(granclock_movie_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(granclock_movie_recorder PUBLIC granclock_render granclock_video
-                                                        granclock_runfile granclock_analysis)
-  granclock_warnings(granclock_movie_recorder)
 else()
   list(APPEND cli_sources run_media_none.cpp)
 endif()
 add_executable(granclock ${cli_sources})
 # The binary sits at build/granclock, where the README's first command runs it.
 set_target_properties(granclock PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(granclock PRIVATE granclock_engine granclock_scene granclock_runfile
-                                        granclock_flux granclock_interrupt granclock_analysis
-                                        nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(granclock PRIVATE granclock_run granclock_engine granclock_scene
+                                        granclock_runfile granclock_flux granclock_interrupt
+                                        granclock_analysis nlohmann_json::nlohmann_json
+                                        CLI11::CLI11)
 if(GRANCLOCK_WITH_RENDER)
   target_compile_definitions(granclock PRIVATE GRANCLOCK_WITH_RENDER=1)
-  target_link_libraries(granclock PRIVATE granclock_movie_recorder granclock_render granclock_video
+  target_link_libraries(granclock PRIVATE granclock_capture granclock_render granclock_video
                                           granclock_plot)
 endif()
 target_compile_definitions(granclock PRIVATE GRANCLOCK_VERSION="${PROJECT_VERSION}")

@@ -85,8 +85,8 @@ std::vector<Polyline> chain_points(const std::vector<flux::State>& points, doubl
 }
 
 // The fixed points as the paper labels them: O the symmetric one, A, B, ... the others.
-std::vector<FixedPoint> labelled(const std::vector<flux::FixedPoint>& fixed_points) {
-    std::vector<FixedPoint> out;
+std::vector<PlotFixedPoint> labelled(const std::vector<flux::FixedPoint>& fixed_points) {
+    std::vector<PlotFixedPoint> out;
     char next = 'A';
     for (const flux::FixedPoint& fp : fixed_points)
         out.push_back({right_fractions(fp.n), fp.symmetric() ? "O" : std::string(1, next++),
@@ -94,8 +94,8 @@ std::vector<FixedPoint> labelled(const std::vector<flux::FixedPoint>& fixed_poin
     return out;
 }
 
-FlowDiagram diagram_of(const flux::FlowDiagram& f, int nullcline_samples) {
-    FlowDiagram d;
+FlowPlot flow_plot_of(const flux::FlowDiagram& f, int nullcline_samples) {
+    FlowPlot d;
     for (std::size_t j = 0; j < f.axis.size(); ++j)
         for (std::size_t i = 0; i < f.axis.size(); ++i) // dn_1r/dt = -dn_1l/dt
             d.field.push_back({{f.axis[i], f.axis[j]}, {-f.dn1l_dt[j][i], f.dn2r_dt[j][i]}});
@@ -184,10 +184,10 @@ int plot_model(const PlotArgs& a) {
     char title[96];
     std::snprintf(title, sizeof title, "flux model, <i>D</i> = %.4g", model.parameters().D);
     if (!a.flow.empty()) {
-        FlowDiagram diagram =
-            diagram_of(flux::flow_diagram(model, settings), settings.nullcline_samples);
+        FlowPlot diagram =
+            flow_plot_of(flux::flow_diagram(model, settings), settings.nullcline_samples);
         diagram.title = title;
-        save_flow_diagram(a.flow, diagram);
+        save_flow_plot(a.flow, diagram);
         std::printf("wrote %s (%zu fixed points)\n", a.flow.c_str(), diagram.fixed_points.size());
     }
     if (!a.counts.empty() || !a.orbit.empty()) {

@@ -1,8 +1,8 @@
 // granclock render / check-frame: frames of a run file drawn off-screen (OSMesa), and
 // the movie of a stored run with the layout of live movies.
 #include "commands.hpp"
-#include "movie_recorder.hpp"
 
+#include "granclock/capture.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/frame_check.hpp"
 #include "granclock/interrupt.hpp"
@@ -10,6 +10,8 @@
 #include "granclock/png.hpp"
 #include "granclock/render_scene.hpp"
 #include "granclock/runfile.hpp"
+#include "granclock/samplers.hpp"
+#include "granclock/trajectories.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -83,87 +85,47 @@ render::RenderOptions options_for(const RunReader& run, const DrawArgs& args) {
     return options;
 }
 
-std::size_t nearest_frame(const std::vector<double>& times, double t) {
-    const auto it = std::lower_bound(times.begin(), times.end(), t);
-    if (it == times.end()) return times.size() - 1;
-    if (it != times.begin() && t - *(it - 1) < *it - t) return std::size_t(it - times.begin()) - 1;
-    return std::size_t(it - times.begin());
-}
-
-// A frame of the run with what the renderer needs beside it.
+// A stored run and its frames, kept together (the trajectory reads the run).
 class RunFrames {
   public:
-    explicit RunFrames(const std::string& path) : run_(path), path_(path) {
-        times_ = run_.frame_times();
-        if (times_.empty())
-            throw InputError(path + ": the run has no frames (set output.frame_interval)");
-    }
+    explicit RunFrames(const std::string& path) : run_(path), frames_(run_, path) {}
     const RunReader& run() const { return run_; }
-    void estimate_speeds(const render::RenderOptions& options) {
-        by_speed_ = options.colours.by == render::ColourBy::Speed;
-    }
-    const std::vector<double>& times() const { return times_; }
+    StoredTrajectory& frames() { return frames_; }
+    const StoredTrajectory& frames() const { return frames_; }
 
-    std::size_t index(long k) const {
-        if (k < 0 || static_cast<std::size_t>(k) >= times_.size())
-            throw InputError("frame " + std::to_string(k) + " of " + path_ + ": the run has " +
-                             std::to_string(times_.size()) + " frames (0.." +
-                             std::to_string(times_.size() - 1) + ")");
-        return static_cast<std::size_t>(k);
+    // Frame k as the renderer sees it, its speeds estimated when the view needs them.
+    struct Drawn {
+        std::vector<float> positions, speeds;
+        double floor_height = 0;
+    };
+    Drawn draw(std::size_t k, const render::RenderOptions& options) {
+        frames_.go_to_frame(k);
+        Drawn d;
+        frames_.positions(d.positions);
+        if (options.colours.by == render::ColourBy::Speed) d.speeds = frames_.speeds();
+        d.floor_height = frames_.floor_height();
+        return d;
     }
-
-    // Frame k, kept alive with its speeds until the next call for the same slot.
-    render::FrameView view(std::size_t k, std::size_t slot = 0) {
-        if (slots_.size() <= slot) slots_.resize(slot + 1);
-        Slot& s = slots_[slot];
-        s.data = run_.frame(k);
-        if (by_speed_) s.speeds = speeds(k, s.data);
-        return render::frame_of(run_.header().scene.system, s.data.positions, run_.header().species,
-                                s.data.floor_height, s.speeds);
+    render::FrameView view_of(const Drawn& d) const {
+        return render::frame_of(run_.header().scene.system, d.positions, run_.header().species,
+                                d.floor_height, d.speeds);
     }
 
   private:
-    struct Slot {
-        FrameData data;
-        std::vector<float> speeds;
-    };
-    // Frames hold no velocities: speed is estimated from the displacement between the
-    // neighbouring frames (meaningful when frames are close compared to free flights).
-    std::vector<float> speeds(std::size_t k, const FrameData& here) const {
-        const std::size_t a = k > 0 ? k - 1 : k, b = k + 1 < times_.size() ? k + 1 : k;
-        if (a == b) return std::vector<float>(here.positions.size() / 3, 0.0f);
-        const FrameData before = a == k ? here : run_.frame(a);
-        const FrameData after = b == k ? here : run_.frame(b);
-        const double dt = after.time - before.time;
-        std::vector<float> out(here.positions.size() / 3);
-        for (std::size_t i = 0; i < out.size(); ++i) {
-            double sq = 0;
-            for (int c = 0; c < 3; ++c) {
-                const double d = after.positions[3 * i + c] - before.positions[3 * i + c];
-                sq += d * d;
-            }
-            out[i] = static_cast<float>(std::sqrt(sq) / dt);
-        }
-        return out;
-    }
-
     RunReader run_;
-    std::string path_;
-    bool by_speed_ = false;
-    std::vector<double> times_;
-    std::vector<Slot> slots_;
+    StoredTrajectory frames_;
 };
 
 // "--still t=1234.5" (the frame nearest that time) or "--still 17" (frame index).
-std::size_t still_frame(const RunFrames& frames, const std::string& still) {
+std::size_t still_frame(const StoredTrajectory& frames, const std::string& still) {
     try {
         std::size_t used = 0;
         if (still.rfind("t=", 0) == 0) {
             const double t = std::stod(still.substr(2), &used);
-            if (used + 2 == still.size()) return nearest_frame(frames.times(), t);
+            if (used + 2 == still.size()) return frames.nearest_frame(t);
         } else {
             const long k = std::stol(still, &used);
-            if (used == still.size()) return frames.index(k);
+            if (used == still.size()) return frames.checked_index(k);
         }
     } catch (const std::logic_error&) {
     }
@@ -211,37 +173,33 @@ void show_progress(std::size_t done, std::size_t total) {
     if (done == total) std::fprintf(stderr, "\n");
 }
 
+// The stored run walked by the run loop: its count samples into the log, a movie frame
+// at every stored frame.
 int movie_command(const RenderArgs& args) {
     if (!args.still.empty() || args.strip != 0 || !args.out.empty())
         throw InputError("render: --movie writes its own file; give no --still, --strip or --out");
-    RunFrames frames(args.run_file);
-    const RunReader& run = frames.run();
+    RunFrames stored(args.run_file);
+    const RunReader& run = stored.run();
     const MovieSettings settings = movie_settings_for(run, args);
-    const render::RenderOptions view = options_for(run, args);
-    frames.estimate_speeds(view);
-    const std::vector<Counts> counts = run.counts();
-    const auto& times = frames.times();
+    const std::size_t total = stored.frames().frame_times().size();
+    StoredCountSampler counts(run.counts());
+    MovieSampler movie(settings, options_for(run, args), run.header().scene);
+    Sampler* const samplers[] = {&counts, &movie};
+    RunLog log;
+    LoopOptions options;
+    options.end = stored.frames().frame_times().back();
+    options.stop_requested = interrupted;
+    options.on_step = [&](const Trajectory&) { show_progress(movie.frames(), total); };
     const InterruptGuard interrupt_guard;
-    MovieRecorder recorder(settings, view, run.header().scene, run.header().species);
-    std::size_t next_count = 0;
-    std::size_t k = 0;
-    for (; k < times.size() && !interrupted(); ++k) {
-        // The count plot of frame k shows every sample up to its time.
-        while (next_count < counts.size() && counts[next_count].time <= times[k])
-            recorder.on_counts(counts[next_count++]);
-        const render::FrameView frame = frames.view(k);
-        recorder.add(times[k], {frame.positions.begin(), frame.positions.end()},
-                     {frame.speeds.begin(), frame.speeds.end()}, frame.floor_height);
-        show_progress(k + 1, times.size());
-    }
-    const std::string path = recorder.finish();
-    if (interrupted()) {
+    const LoopEnd end = run_loop(stored.frames(), samplers, log, options);
+    const std::size_t frames = movie.frames();
+    const std::string path = movie.finish().front();
+    if (end == LoopEnd::Stopped) {
         std::fprintf(stderr, "\ngranclock: interrupted; %s holds the first %zu frames\n",
-                     path.c_str(), k);
+                     path.c_str(), frames);
         return 1;
     }
-    std::printf("wrote %s (%zu frames, %g fps)\n", path.c_str(), times.size(),
-                settings.encoder.fps);
+    std::printf("wrote %s (%zu frames, %g fps)\n", path.c_str(), frames, settings.encoder.fps);
     return 0;
 }
 
@@ -250,25 +208,28 @@ int render_command(const RenderArgs& args) {
     if (args.still.empty() == (args.strip == 0))
         throw InputError("render: give one of --still, --strip or --movie");
     if (args.out.empty()) throw InputError("render: --still and --strip need --out FILE.png");
-    RunFrames frames(args.run_file);
-    const render::RenderOptions options = options_for(frames.run(), args);
-    frames.estimate_speeds(options);
+    RunFrames stored(args.run_file);
+    const render::RenderOptions options = options_for(stored.run(), args);
+    const auto& times = stored.frames().frame_times();
     render::Renderer renderer;
     if (!args.still.empty()) {
-        const std::size_t k = still_frame(frames, args.still);
-        render::write_still(renderer, frames.view(k), options, args.out);
-        std::printf("wrote %s (frame %zu, t = %g)\n", args.out.c_str(), k, frames.times()[k]);
+        const std::size_t k = still_frame(stored.frames(), args.still);
+        render::write_still(renderer, stored.view_of(stored.draw(k, options)), options, args.out);
+        std::printf("wrote %s (frame %zu, t = %g)\n", args.out.c_str(), k, times[k]);
         return 0;
     }
     if (args.strip < 1 || args.strip > 26) throw InputError("--strip: expected 1..26 panels");
-    std::vector<render::FrameView> views;
+    std::vector<RunFrames::Drawn> drawn;
     std::vector<std::string> labels;
-    for (double t : strip_times(frames, args)) {
-        const std::size_t k = nearest_frame(frames.times(), t);
-        views.push_back(frames.view(k, views.size()));
-        labels.push_back("(b" + std::to_string(views.size()) + ")");
-        std::printf("%s frame %zu, t = %g\n", labels.back().c_str(), k, frames.times()[k]);
+    for (double t : strip_times(stored, args)) {
+        const std::size_t k = stored.frames().nearest_frame(t);
+        drawn.push_back(stored.draw(k, options));
+        labels.push_back("(b" + std::to_string(drawn.size()) + ")");
+        std::printf("%s frame %zu, t = %g\n", labels.back().c_str(), k, times[k]);
     }
+    std::vector<render::FrameView> views;
+    for (const auto& d : drawn)
+        views.push_back(stored.view_of(d));
     write_png(render::draw_strip(renderer, views, options, labels), args.out);
     std::printf("wrote %s\n", args.out.c_str());
     return 0;
@@ -276,15 +237,15 @@ int render_command(const RenderArgs& args) {
 
 int check_frame_command(const CheckArgs& args) {
     const Image reference = read_png(args.reference);
-    RunFrames frames(args.run_file);
-    render::RenderOptions options = options_for(frames.run(), args);
-    frames.estimate_speeds(options);
+    RunFrames stored(args.run_file);
+    render::RenderOptions options = options_for(stored.run(), args);
     if (args.size.empty()) { // a --size that differs from the reference is an error below
         options.width = reference.width;
         options.height = reference.height;
     }
     render::Renderer renderer;
-    const Image image = renderer.draw(frames.view(frames.index(args.frame)), options);
+    const Image image = renderer.draw(
+        stored.view_of(stored.draw(stored.frames().checked_index(args.frame), options)), options);
     render::Tolerance tolerance;
     tolerance.max_difference = args.tolerance;
     tolerance.min_psnr = args.min_psnr;

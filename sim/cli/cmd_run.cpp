@@ -1,27 +1,20 @@
 // granclock run: simulate a scene and write its run file (and, if asked, pictures).
+// The run itself is granclock_run's; this file parses the flags and reports.
 #include "analysis_report.hpp"
 #include "commands.hpp"
 #include "run_media.hpp"
 
 #include "granclock/interrupt.hpp"
-#include "granclock/runfile.hpp"
+#include "granclock/run.hpp"
 #include "granclock/scene.hpp"
-#include "granclock/simulator.hpp"
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <exception>
-#include <limits>
-#include <optional>
 
 namespace granclock::cli {
 namespace {
-
-constexpr double kNever = std::numeric_limits<double>::infinity();
 
 struct RunFlags {
     std::string scene;
@@ -32,22 +25,6 @@ struct RunFlags {
     bool quiet = false;
 };
 
-// Output times k * interval; the first one after `start` (samples at `start` itself
-// were written before the run was stopped, or at t = 0 by the caller).
-class Schedule {
-  public:
-    Schedule(double interval, double start)
-        : interval_(interval),
-          index_(interval > 0 ? static_cast<long>(std::floor(start / interval + 1e-9)) + 1 : 0) {}
-    double next() const { return interval_ > 0 ? index_ * interval_ : kNever; }
-    bool due(double t) const { return next() <= t; }
-    void advance() { ++index_; }
-
-  private:
-    double interval_;
-    long index_;
-};
-
 // One line on a terminal, rewritten in place about twice a second; silent otherwise.
 class Progress {
   public:
@@ -56,7 +33,7 @@ class Progress {
           events_at_start_(sim.stats().total()) {}
 
     // Shows the latest count sample, if any.
-    void update(const Simulator& sim, const std::vector<Counts>& series) {
+    void update(const Simulator& sim, const RunLog& log) {
         if (!on_) return;
         const auto now = std::chrono::steady_clock::now();
         if (now - last_ < std::chrono::milliseconds(500)) return;
@@ -66,8 +43,8 @@ class Progress {
         const double left = done > 0 ? wall * (1 - done) / done : 0;
         std::fprintf(stderr, "\rt = %.0f / %.0f  %.2f M events/s  %.0f s left", sim.time(),
                      duration_, rate / 1e6, left);
-        if (!series.empty()) {
-            const Counts& c = series.back();
+        if (!log.counts.empty()) {
+            const Counts& c = log.counts.back();
             std::fprintf(stderr, "  small %d|%d  large %d|%d ", c.left[kSmall], c.right[kSmall],
                          c.left[kLarge], c.right[kLarge]);
         }
@@ -84,164 +61,88 @@ class Progress {
     std::chrono::steady_clock::time_point begin_ = std::chrono::steady_clock::now(), last_{};
 };
 
-struct PreparedRun {
-    RunHeader header;
-    std::vector<Counts> counts; // the series so far (for the state at the end)
-    std::string path;
-    std::optional<Simulator> sim;
-    std::optional<RunWriter> writer;
-    std::unique_ptr<RunMedia> media;
-};
+// The run file of a new run: --out, else output.file, else out/<name>.h5.
+std::string run_path(const RunFlags& flags, const Scene& scene) {
+    if (!flags.out.empty()) return flags.out;
+    if (!scene.outputs.file.empty()) return scene.outputs.file;
+    return "out/" + scene.name + ".h5";
+}
 
-PreparedRun prepare_new(const RunFlags& flags) {
+Run prepare_new(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>& media) {
     SceneReader reader = flags.scene.empty()
                              ? SceneReader(default_scene_text(), "<embedded>", flags.sets)
                              : SceneReader::from_file(flags.scene, flags.sets);
-    PreparedRun run;
-    run.header.scene = read_scene(reader);
-    run.media = make_run_media(reader, run.header.scene, flags.media);
+    RunHeader header;
+    header.scene = read_scene(reader);
+    media = make_run_media(reader, header.scene, flags.media);
     reader.finish();
-    const Scene& scene = run.header.scene;
-    run.path = !flags.out.empty()            ? flags.out
-               : !scene.outputs.file.empty() ? scene.outputs.file
-                                             : "out/" + scene.name + ".h5";
-    run.sim.emplace(scene.system, scene.engine, scene.initial);
-    run.header.program_version = GRANCLOCK_VERSION;
-    run.header.scene_source = reader.source();
-    run.header.scene_text = reader.resolved_text();
-    run.header.species = run.sim->species();
-    run.writer.emplace(RunWriter::create(run.path, run.header));
-    return run;
+    header.program_version = GRANCLOCK_VERSION;
+    header.scene_source = reader.source();
+    header.scene_text = reader.resolved_text();
+    const std::string path = run_path(flags, header.scene);
+    return Run::create(std::move(header), path);
 }
 
-PreparedRun prepare_resume(const RunFlags& flags) {
+Run prepare_resume(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>& media) {
     if (!flags.scene.empty() || !flags.sets.empty())
         throw InputError("--resume " + flags.resume +
                          ": the run continues with its own scene; give no SCENE and no --set");
-    PreparedRun run;
-    EngineState state;
-    {
-        // Closed before the writer reopens the same file for writing.
-        const RunReader stored(flags.resume);
-        if (!stored.has_checkpoint())
-            throw InputError(flags.resume + ": no checkpoint to resume from");
-        run.header = stored.header();
-        state = stored.checkpoint();
-        for (const Counts& c : stored.counts())
-            if (c.time <= state.time) run.counts.push_back(c);
-    }
+    Run run = Run::resume(flags.resume);
     // The run's own scene for its drawing tables; the simulator's came with the header.
-    SceneReader reader(run.header.scene_text, flags.resume);
-    run.media = make_run_media(reader, run.header.scene, flags.media);
-    run.path = flags.resume;
-    const Scene& scene = run.header.scene;
-    run.sim.emplace(scene.system, scene.engine, state);
-    run.writer.emplace(RunWriter::resume(flags.resume));
+    SceneReader reader(run.header().scene_text, flags.resume);
+    media = make_run_media(reader, run.header().scene, flags.media);
     return run;
 }
 
-// Writes what is due at the simulator's current time.
-struct OutputSchedules {
-    Schedule counts, energy, frames, checkpoints;
-
-    OutputSchedules(const Outputs& o, double start)
-        : counts(o.count_interval, start), energy(o.energy_interval, start),
-          frames(o.frame_interval, start), checkpoints(o.checkpoint_interval, start) {}
-
-    double next(const RunMedia& media, double duration) const {
-        return std::min({counts.next(), energy.next(), frames.next(), checkpoints.next(),
-                         media.next_time(), duration});
-    }
-};
-
-void write_frame(Simulator& sim, RunWriter& writer) {
-    FrameData frame;
-    frame.time = sim.time();
-    frame.floor_height = sim.floor_height();
-    sim.positions(frame.positions);
-    writer.append_frame(frame);
-}
-
-// One sample of the populations: to the file, the media and the series for the state.
-void record_counts(PreparedRun& run) {
-    const Counts c = run.sim->counts();
-    run.writer->append_counts(c);
-    run.media->on_counts(c);
-    run.counts.push_back(c);
-}
-
-// Samples at the start of a new run (t = 0): the first point of every series.
-void write_initial_samples(PreparedRun& run) {
-    const Outputs& o = run.header.scene.outputs;
-    if (o.count_interval > 0) record_counts(run);
-    if (o.energy_interval > 0) run.writer->append_energy(run.sim->energy());
-    if (o.frame_interval > 0) write_frame(*run.sim, *run.writer);
-}
-
-int execute(PreparedRun run, bool resumed, bool quiet) {
-    Simulator& sim = *run.sim;
-    RunWriter& writer = *run.writer;
-    const Outputs& o = run.header.scene.outputs;
-    const double start = sim.time();
-    run.media->start(sim);
-    if (!resumed) write_initial_samples(run);
-    OutputSchedules due(o, start);
-    Progress progress(sim, o.duration, quiet);
-    const InterruptGuard interrupt_guard;
-    const auto wall_start = std::chrono::steady_clock::now();
-    const std::uint64_t collisions_at_start = sim.stats().collisions();
-    std::exception_ptr failure; // a RunError: the state is saved all the same
-    try {
-        while (sim.time() < o.duration && !interrupted()) {
-            const double t = due.next(*run.media, o.duration);
-            sim.advance_to(t);
-            if (due.counts.due(t)) record_counts(run), due.counts.advance();
-            if (due.energy.due(t)) writer.append_energy(sim.energy()), due.energy.advance();
-            if (due.frames.due(t)) write_frame(sim, writer), due.frames.advance();
-            if (run.media->next_time() <= t) run.media->capture(sim);
-            if (due.checkpoints.due(t))
-                writer.write_checkpoint(sim.checkpoint()), due.checkpoints.advance();
-            progress.update(sim, run.counts);
-        }
-    } catch (const RunError&) {
-        failure = std::current_exception();
-    }
-    progress.done();
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    writer.write_checkpoint(sim.checkpoint());
-    writer.write_event_stats(sim.stats(), wall);
-    const auto media_files = run.media->finish();
-    if (failure) {
-        std::fprintf(stderr, "granclock: state saved in %s.partial (resume with --resume)\n",
-                     run.path.c_str());
-        std::rethrow_exception(failure);
-    }
-    if (interrupted()) {
+// What the user hears at the end of a stopped or failed run.
+void report_unfinished(const Run& run, const RunOutcome& outcome) {
+    const std::string partial = run.path() + ".partial";
+    if (outcome.kind == RunOutcome::Kind::Stopped) {
         std::fprintf(stderr,
-                     "granclock: interrupted at t = %.1f; state saved in %s.partial "
+                     "granclock: interrupted; state at t = %.1f saved in %s "
                      "(continue with: granclock run --resume %s)\n",
-                     sim.time(), run.path.c_str(), run.path.c_str());
-        return 1;
+                     outcome.time, partial.c_str(), run.path().c_str());
+    } else if (outcome.checkpoint_time >= 0) {
+        std::fprintf(stderr,
+                     "granclock: the checkpoint at t = %.1f stays in %s (resume with "
+                     "--resume)\n",
+                     outcome.checkpoint_time, partial.c_str());
+    } else {
+        std::fprintf(stderr, "granclock: %s holds no checkpoint to resume from\n", partial.c_str());
     }
-    writer.finish();
-    const Counts c = sim.counts();
+}
+
+void report_finished(const Run& run, const RunOutcome& outcome) {
     std::printf("granclock: ran %s to t = %.1f in %.1f s (%.2f M collisions/s); wrote %s\n",
-                run.header.scene.name.c_str(), sim.time(), wall,
-                static_cast<double>(sim.stats().collisions() - collisions_at_start) / wall / 1e6,
-                run.path.c_str());
-    for (const auto& file : media_files)
+                run.header().scene.name.c_str(), outcome.time, outcome.wall_seconds,
+                static_cast<double>(outcome.collisions) / outcome.wall_seconds / 1e6,
+                run.path().c_str());
+    for (const auto& file : outcome.files)
         std::printf("granclock: wrote %s\n", file.c_str());
+    const Counts& c = outcome.counts;
     std::printf("granclock: final counts: small %d left, %d right; large %d left, %d right\n",
                 c.left[kSmall], c.right[kSmall], c.left[kLarge], c.right[kLarge]);
-    if (run.counts.size() >= 20)
-        std::printf("granclock: %s\n", describe(summarize_populations(run.counts)).c_str());
-    return 0;
+    if (run.log().counts.size() >= 20)
+        std::printf("granclock: %s\n", describe(summarize_populations(run.log().counts)).c_str());
 }
 
 int run_with(const RunFlags& flags) {
-    const bool resumed = !flags.resume.empty();
-    return execute(resumed ? prepare_resume(flags) : prepare_new(flags), resumed, flags.quiet);
+    std::vector<std::unique_ptr<Sampler>> media;
+    Run run = flags.resume.empty() ? prepare_new(flags, media) : prepare_resume(flags, media);
+    for (auto& sampler : media)
+        run.add_sampler(std::move(sampler));
+    Progress progress(run.simulator(), run.header().scene.outputs.duration, flags.quiet);
+    const InterruptGuard interrupt_guard;
+    const RunOutcome outcome = run.execute(
+        interrupted, [&](const Simulator& sim, const RunLog& log) { progress.update(sim, log); });
+    progress.done();
+    if (outcome.kind == RunOutcome::Kind::Finished) {
+        report_finished(run, outcome);
+        return 0;
+    }
+    report_unfinished(run, outcome);
+    if (outcome.kind == RunOutcome::Kind::Failed) throw RunError(outcome.failure);
+    return 1;
 }
 
 } // namespace

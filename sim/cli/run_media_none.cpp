@@ -4,8 +4,8 @@
 
 namespace granclock::cli {
 
-std::unique_ptr<RunMedia> make_run_media(SceneReader& reader, const Scene&,
-                                         const MediaFlags& flags) {
+std::vector<std::unique_ptr<Sampler>> make_run_media(SceneReader& reader, const Scene&,
+                                                     const MediaFlags& flags) {
     if (!flags.movie_file.empty())
         throw InputError("--movie: this granclock was built without rendering "
                          "(GRANCLOCK_WITH_RENDER=OFF)");
@@ -13,7 +13,7 @@ std::unique_ptr<RunMedia> make_run_media(SceneReader& reader, const Scene&,
         if (reader.has(table))
             throw reader.error(table, "this granclock was built without rendering "
                                       "(GRANCLOCK_WITH_RENDER=OFF); remove the table");
-    return std::make_unique<RunMedia>();
+    return {};
 }
 
 } // namespace granclock::cli

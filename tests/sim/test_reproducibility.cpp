@@ -38,11 +38,75 @@ TEST_CASE("a run resumed from a checkpoint equals the uninterrupted run", "[repr
     const Scene scene = small_scene(5);
     Simulator straight(scene.system, scene.engine, scene.initial);
     straight.advance_to(73.25);
+    CHECK_FALSE(straight.at_boundary());
+    CHECK_THROWS_AS(straight.checkpoint(), std::logic_error);
+    // The grid of engine.rebase_interval = 20: the next boundary is 80.
+    const double boundary = straight.boundary_at_or_after(73.25);
+    CHECK(boundary == 80.0);
+    straight.advance_to(boundary);
+    REQUIRE(straight.at_boundary());
     const EngineState saved = straight.checkpoint();
     const std::vector<float> expected = positions_at(straight, 250);
 
     Simulator resumed(scene.system, scene.engine, saved);
-    CHECK(resumed.time() == 73.25);
+    CHECK(resumed.time() == 80.0);
     CHECK(positions_at(resumed, 250) == expected);
     CHECK(resumed.stats().total() == straight.stats().total());
+}
+
+namespace {
+
+// Positions and velocities at t_end after stopping at every time in `stops` on the way.
+std::vector<double> final_state(const Scene& scene, const std::vector<double>& stops,
+                                double t_end) {
+    Simulator sim(scene.system, scene.engine, scene.initial);
+    for (const double t : stops) {
+        sim.advance_to(t);
+        (void)sim.counts(); // what a sampler reads must not disturb the run
+        (void)sim.energy();
+    }
+    sim.advance_to(t_end);
+    std::vector<double> state;
+    for (int i = 0; i < sim.particle_count(); ++i)
+        for (const auto& v : {sim.position_of(i), sim.velocity_of(i)})
+            state.insert(state.end(), v.begin(), v.end());
+    return state;
+}
+
+std::vector<double> every(double interval, double t_end) {
+    std::vector<double> times;
+    for (double t = interval; t < t_end; t += interval)
+        times.push_back(t);
+    return times;
+}
+
+} // namespace
+
+TEST_CASE("where a run stops on the way does not change its trajectory", "[reproducibility]") {
+    const Scene scene = small_scene(9);
+    const double t_end = 300;
+    const std::vector<double> straight = final_state(scene, {}, t_end);
+    // Output schedules of every kind: dense, sparse, irrational, on and off the grid.
+    for (const double interval : {0.37, 1.0, 7.0, 20.0, 33.3, 3.14159265}) {
+        INFO("stops every " << interval);
+        CHECK(final_state(scene, every(interval, t_end), t_end) == straight);
+    }
+}
+
+TEST_CASE("a state saved at any boundary resumes bit for bit", "[reproducibility]") {
+    const Scene scene = small_scene(3);
+    Simulator straight(scene.system, scene.engine, scene.initial);
+    std::vector<EngineState> saved;
+    for (double t = 20; t <= 200; t += 20) {
+        straight.advance_to(t);
+        REQUIRE(straight.at_boundary());
+        saved.push_back(straight.checkpoint());
+    }
+    straight.advance_to(260);
+    std::vector<float> expected;
+    straight.positions(expected);
+    for (const EngineState& state : saved) {
+        Simulator resumed(scene.system, scene.engine, state);
+        CHECK(positions_at(resumed, 260) == expected);
+    }
 }

@@ -25,35 +25,25 @@ double time_to_rise_to(double z, double vz, double g, double level) {
     return 2.0 * climb / (vz + std::sqrt(disc)); // the earlier root, without cancellation
 }
 
-WallContact ContainerGeometry::side_walls(const Motion& m, double radius, int near_mask) const {
+WallContact ContainerGeometry::side_walls(const Motion& m, double radius,
+                                          std::uint8_t near_mask) const {
     WallContact best;
-    auto consider = [&](double tau, int which) {
-        if (tau < best.tau) best = {tau, EventType::SideWall, which};
+    auto consider = [&](double tau, WallPart part) {
+        if (tau < best.tau) best = {tau, part};
     };
-    if ((near_mask & kNearXLow) && m.v[0] < 0) consider(time_to_reach(m.p[0], m.v[0], radius), 0);
+    if ((near_mask & kNearXLow) && m.v[0] < 0)
+        consider(time_to_reach(m.p[0], m.v[0], radius), WallPart::XLow);
     if ((near_mask & kNearXHigh) && m.v[0] > 0)
-        consider(time_to_reach(m.p[0], m.v[0], c_.length() - radius), 1);
-    if ((near_mask & kNearYLow) && m.v[1] < 0) consider(time_to_reach(m.p[1], m.v[1], radius), 2);
+        consider(time_to_reach(m.p[0], m.v[0], c_.length() - radius), WallPart::XHigh);
+    if ((near_mask & kNearYLow) && m.v[1] < 0)
+        consider(time_to_reach(m.p[1], m.v[1], radius), WallPart::YLow);
     if ((near_mask & kNearYHigh) && m.v[1] > 0)
-        consider(time_to_reach(m.p[1], m.v[1], c_.depth - radius), 3);
+        consider(time_to_reach(m.p[1], m.v[1], c_.depth - radius), WallPart::YHigh);
     return best;
 }
 
 double ContainerGeometry::ceiling(const Motion& m, double radius) const {
     return time_to_rise_to(m.p[2], m.v[2], m.g, c_.height - radius);
-}
-
-Vec3 ContainerGeometry::side_wall_normal(int which) const {
-    switch (which) {
-    case 0:
-        return {1, 0, 0};
-    case 1:
-        return {-1, 0, 0};
-    case 2:
-        return {0, 1, 0};
-    default:
-        return {0, -1, 0};
-    }
 }
 
 namespace {
@@ -62,12 +52,17 @@ bool inside_open_interval(double v, double lo, double hi) {
     return v > lo && v < hi;
 }
 
+// Divider part numbers (0 the face, 1..4 edges, 5..8 corners) as wall parts.
+WallPart divider_part(int which) {
+    return static_cast<WallPart>(static_cast<int>(WallPart::DividerFace) + which);
+}
+
 } // namespace
 
 WallContact ContainerGeometry::divider(const Motion& m, double radius, double horizon,
                                        bool near_rim) const {
     WallContact best;
-    best.type = EventType::DividerFace;
+    best.part = WallPart::DividerFace;
     const double x_wall = c_.divider_x();
     const double offset = m.p[0] - x_wall;
 
@@ -80,15 +75,14 @@ WallContact ContainerGeometry::divider(const Motion& m, double radius, double ho
             const Vec3 at = position_at(m, tau);
             const bool in_hole = inside_open_interval(at[1], c_.hole_y_min(), c_.hole_y_max()) &&
                                  inside_open_interval(at[2], c_.hole_z_min(), c_.hole_z_max());
-            if (!in_hole) best = {tau, EventType::DividerFace, kDividerFace};
+            if (!in_hole) best = {tau, WallPart::DividerFace};
         }
     }
     if (!near_rim) return best;
     for (int edge = 1; edge <= 4; ++edge) {
         int which = edge;
         const double tau = edge_contact(m, radius, std::min(horizon, best.tau), edge, which);
-        if (tau < best.tau)
-            best = {tau, which <= 4 ? EventType::HoleEdge : EventType::HoleCorner, which};
+        if (tau < best.tau) best = {tau, divider_part(which)};
     }
     return best;
 }
@@ -146,9 +140,26 @@ double ContainerGeometry::corner_contact(const Motion& m, double radius, double 
     return first_contact(gap, from, horizon);
 }
 
-Vec3 ContainerGeometry::divider_normal(int which, const Vec3& centre) const {
+Vec3 ContainerGeometry::normal(WallPart part, const Vec3& centre) const {
+    switch (part) {
+    case WallPart::XLow:
+        return {1, 0, 0};
+    case WallPart::XHigh:
+        return {-1, 0, 0};
+    case WallPart::YLow:
+        return {0, 1, 0};
+    case WallPart::YHigh:
+        return {0, -1, 0};
+    case WallPart::Ceiling:
+        return {0, 0, -1};
+    case WallPart::Floor:
+        return {0, 0, 1};
+    default:
+        break;
+    }
+    const int which = static_cast<int>(part) - static_cast<int>(WallPart::DividerFace);
     Vec3 d{centre[0] - c_.divider_x(), 0, 0};
-    if (which == kDividerFace) return {d[0] < 0 ? -1.0 : 1.0, 0, 0};
+    if (part == WallPart::DividerFace) return {d[0] < 0 ? -1.0 : 1.0, 0, 0};
     if (which <= 2) {
         d[2] = centre[2] - (which == 1 ? c_.hole_z_min() : c_.hole_z_max());
     } else if (which <= 4) {

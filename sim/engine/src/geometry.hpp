@@ -3,10 +3,12 @@
 // Times are measured from the moment the motion is given (tau = 0).
 #pragma once
 
-#include "granclock/simulator.hpp"
+#include "granclock/engine_types.hpp"
+#include "granclock/system.hpp"
 #include "polynomial.hpp"
 
 #include <array>
+#include <cstdint>
 
 namespace granclock::detail {
 
@@ -19,30 +21,59 @@ struct Motion {
     double g;
 };
 
-struct WallContact {
-    double tau = kNever;
-    EventType type = EventType::SideWall;
-    int which = 0; // side wall 0..3 (x=0, x=L, y=0, y=depth); divider part, see below
+// The fixed parts of the container. The divider's parts follow the face in the order
+// of ContainerGeometry's divider numbering: edges along y at z_min, z_max; edges along z
+// at y_min, y_max; corners (y_min|y_max) x (z_min|z_max), y varying fastest.
+enum class WallPart : std::uint8_t {
+    XLow,
+    XHigh,
+    YLow,
+    YHigh, // the outer side walls x = 0, x = L, y = 0, y = depth
+    Ceiling,
+    Floor,
+    DividerFace,
+    EdgeZMin,
+    EdgeZMax,
+    EdgeYMin,
+    EdgeYMax,
+    CornerYMinZMin,
+    CornerYMaxZMin,
+    CornerYMinZMax,
+    CornerYMaxZMax,
 };
 
-// Divider parts: 0 the face; 1, 2 the bottom and top edges (along y); 3, 4 the edges at
-// y_min and y_max (along z); 5..8 the corners (y_min|y_max) x (z_min|z_max).
-inline constexpr int kDividerFace = 0;
+// The event type each part's contacts count as.
+inline constexpr EventType event_type_of(WallPart part) {
+    if (part <= WallPart::YHigh) return EventType::SideWall;
+    if (part == WallPart::Ceiling) return EventType::Ceiling;
+    if (part == WallPart::Floor) return EventType::Floor;
+    if (part == WallPart::DividerFace) return EventType::DividerFace;
+    return part <= WallPart::EdgeYMax ? EventType::HoleEdge : EventType::HoleCorner;
+}
+
+struct WallContact {
+    double tau = kNever;
+    WallPart part = WallPart::XLow;
+};
+
+// Which side walls a cell is next to (the near_mask of side_walls), one bit a wall.
+inline constexpr std::uint8_t kNearXLow = 1, kNearXHigh = 2, kNearYLow = 4, kNearYHigh = 8;
+inline constexpr std::uint8_t kNearSideWalls = kNearXLow | kNearXHigh | kNearYLow | kNearYHigh;
 
 class ContainerGeometry {
   public:
     explicit ContainerGeometry(const Container& container) : c_(container) {}
 
     // Flat walls of the outer box: the four sides (time of first approach to contact).
-    WallContact side_walls(const Motion& m, double radius, int near_mask) const;
+    WallContact side_walls(const Motion& m, double radius, std::uint8_t near_mask) const;
     double ceiling(const Motion& m, double radius) const;
     // The divider: its solid face and, when the sphere is near the hole's rim, the edges
     // and corners; contacts later than `horizon` are not looked for.
     WallContact divider(const Motion& m, double radius, double horizon, bool near_rim) const;
 
-    // Unit normal of the wall part at contact, pointing from the wall to the centre.
-    Vec3 side_wall_normal(int which) const;
-    Vec3 divider_normal(int which, const Vec3& centre) const;
+    // Unit normal of a fixed part (the floor's too) at contact, pointing from the part to
+    // the centre.
+    Vec3 normal(WallPart part, const Vec3& centre) const;
 
   private:
     double edge_contact(const Motion& m, double radius, double horizon, int edge, int& which) const;
@@ -52,9 +83,6 @@ class ContainerGeometry {
 
     Container c_;
 };
-
-// Bits of ContainerGeometry's `near_mask` for side_walls.
-inline constexpr int kNearXLow = 1, kNearXHigh = 2, kNearYLow = 4, kNearYHigh = 8;
 
 // The free-flight state at tau.
 inline Vec3 position_at(const Motion& m, double tau) {

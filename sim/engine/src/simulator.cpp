@@ -1,6 +1,7 @@
 #include "granclock/simulator.hpp"
 
 #include "calendar.hpp"
+#include "floor_drive.hpp"
 #include "geometry.hpp"
 #include "placement.hpp"
 
@@ -9,50 +10,13 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace granclock {
 
-std::string_view event_type_name(EventType type) {
-    switch (type) {
-    case EventType::Pair:
-        return "pair";
-    case EventType::SideWall:
-        return "side_wall";
-    case EventType::Ceiling:
-        return "ceiling";
-    case EventType::Floor:
-        return "floor";
-    case EventType::DividerFace:
-        return "divider_face";
-    case EventType::HoleEdge:
-        return "hole_edge";
-    case EventType::HoleCorner:
-        return "hole_corner";
-    case EventType::CellCrossing:
-        return "cell_crossing";
-    case EventType::Rebase:
-        return "rebase";
-    }
-    return "unknown";
-}
-
-std::uint64_t EventStats::collisions() const {
-    std::uint64_t sum = 0;
-    for (EventType t : {EventType::Pair, EventType::SideWall, EventType::Ceiling, EventType::Floor,
-                        EventType::DividerFace, EventType::HoleEdge, EventType::HoleCorner})
-        sum += of(t);
-    return sum;
-}
-
-std::uint64_t EventStats::total() const {
-    std::uint64_t sum = 0;
-    for (auto n : count)
-        sum += n;
-    return sum;
-}
-
 using detail::kNever;
 using detail::Vec3;
+using detail::WallPart;
 
 namespace {
 
@@ -66,21 +30,43 @@ struct Particle {
     std::uint8_t species = 0;
 };
 
-// A particle's next event. Pair predictions are stale once the partner's version moved on.
+// The face of its cell a sphere leaves through: 2 * axis + (1 if upward).
+using CellFace = std::uint8_t;
+constexpr int axis_of(CellFace face) {
+    return face / 2;
+}
+constexpr bool upward(CellFace face) {
+    return face % 2 == 1;
+}
+constexpr CellFace face_of(int axis, bool up) {
+    return static_cast<CellFace>(2 * axis + (up ? 1 : 0));
+}
+
+// A particle's next event. Pair predictions are stale once the partner's version moved
+// on; `part` names the fixed part of a wall contact, `face` the face of a cell crossing.
 struct Prediction {
     EventType type = EventType::CellCrossing;
+    WallPart part = WallPart::XLow;
+    CellFace face = 0;
     int partner = -1;
     std::uint32_t partner_version = 0;
-    int which = 0; // wall part, or the face of the cell it leaves (2 * axis + upward)
 };
 
-// Cell flags: which fixed parts a sphere in the cell can reach before leaving it.
+// Cell flags: which fixed parts a sphere in the cell can reach before leaving it. The
+// four side walls take the low bits (detail::kNearSideWalls).
 enum CellFlag : std::uint8_t {
     kNearFloor = 16,
     kNearCeiling = 32,
     kNearDivider = 64,
     kNearRim = 128, // the hole's edges and corners
 };
+
+Prediction wall_prediction(WallPart part) {
+    return {detail::event_type_of(part), part, 0, -1, 0};
+}
+Prediction crossing_prediction(CellFace face) {
+    return {EventType::CellCrossing, WallPart::XLow, face, -1, 0};
+}
 
 // The earliest of the contacts offered to it, with its time from now.
 struct Candidate {
@@ -109,10 +95,11 @@ struct Simulator::Impl {
     detail::Calendar calendar;
     std::mt19937_64 rng;
     EventStats stats;
+    std::unique_ptr<detail::FloorDrive> floor;
 
-    double origin = 0;      // absolute time of local time 0
-    double now = 0;         // local time
-    double floor_phase = 0; // saw-tooth phase at local time 0, in [0, period)
+    double origin = 0;        // absolute time of local time 0, a boundary of the rebase grid
+    double now = 0;           // local time
+    bool at_boundary = false; // rebased, and no event processed since
 
     // Cells.
     std::array<int, 3> cells{};
@@ -128,7 +115,8 @@ struct Simulator::Impl {
     std::uint64_t events_until_check = kCollapseWindow;
     double time_at_check = 0;
 
-    Impl(const System& s, const EngineOptions& o) : system(s), options(o), geometry(s.container) {
+    Impl(const System& s, const EngineOptions& o)
+        : system(s), options(o), geometry(s.container), floor(drive_info(s.drive.kind).make(s)) {
         setup_cells();
     }
 
@@ -178,8 +166,7 @@ struct Simulator::Impl {
         if (ix == cells[0] - 1) f |= detail::kNearXHigh;
         if (iy == 0) f |= detail::kNearYLow;
         if (iy == cells[1] - 1) f |= detail::kNearYHigh;
-        const double stroke = system.drive.kind == DriveKind::SawTooth ? system.drive.amplitude : 0;
-        if (z0 - reach <= stroke) f |= kNearFloor;
+        if (z0 - reach <= floor->stroke()) f |= kNearFloor;
         if (z1 + reach >= c.height) f |= kNearCeiling;
         if (x0 - reach <= c.divider_x() && x1 + reach >= c.divider_x()) {
             f |= kNearDivider;
@@ -244,12 +231,6 @@ struct Simulator::Impl {
         p.t = t;
     }
 
-    double floor_height_at(double t) const {
-        if (system.drive.kind != DriveKind::SawTooth) return 0.0;
-        const double period = system.drive.period();
-        return system.drive.floor_speed() * std::fmod(t + floor_phase, period);
-    }
-
     // ---- predictions -------------------------------------------------------------------
 
     // Leaving the cell through one of its six faces.
@@ -259,39 +240,18 @@ struct Simulator::Impl {
         for (int d = 0; d < 2; ++d) {
             if (m.v[d] > 0 && ic[d] < cells[d] - 1)
                 best.offer(detail::time_to_reach(m.p[d], m.v[d], (ic[d] + 1) * cell_width[d]),
-                           {EventType::CellCrossing, -1, 0, 2 * d + 1});
+                           crossing_prediction(face_of(d, true)));
             else if (m.v[d] < 0 && ic[d] > 0)
                 best.offer(detail::time_to_reach(m.p[d], m.v[d], ic[d] * cell_width[d]),
-                           {EventType::CellCrossing, -1, 0, 2 * d});
+                           crossing_prediction(face_of(d, false)));
         }
         if (ic[2] < cells[2] - 1)
             best.offer(detail::time_to_rise_to(m.p[2], m.v[2], m.g, (ic[2] + 1) * cell_width[2]),
-                       {EventType::CellCrossing, -1, 0, 5});
+                       crossing_prediction(face_of(2, true)));
         if (ic[2] > 0)
             best.offer(detail::time_to_fall_to(m.p[2], m.v[2], m.g, ic[2] * cell_width[2]),
-                       {EventType::CellCrossing, -1, 0, 4});
+                       crossing_prediction(face_of(2, false)));
         return best;
-    }
-
-    double floor_contact(const detail::Motion& m, double r, double horizon) const {
-        if (system.drive.kind != DriveKind::SawTooth)
-            return detail::time_to_fall_to(m.p[2], m.v[2], m.g, r);
-        // Saw-tooth: within each period the floor rises at v_b, so the gap is a quadratic
-        // there; periods are searched one by one, from when the sphere is low enough.
-        const double stroke = system.drive.amplitude, vb = system.drive.floor_speed();
-        const double period = system.drive.period();
-        double from =
-            m.p[2] - r > stroke ? detail::time_to_fall_to(m.p[2], m.v[2], m.g, stroke + r) : 0.0;
-        // Periods are counted, not recomputed from `from`, so round-off cannot repeat one.
-        for (double k = std::floor((now + from + floor_phase) / period); from <= horizon; ++k) {
-            const double start = k * period - floor_phase - now; // period start, from now
-            const double end = std::min(start + period, horizon);
-            const detail::Polynomial gap{{m.p[2] - r + vb * start, m.v[2] - vb, -0.5 * m.g}, 2};
-            const double tau = detail::first_contact(gap, std::max(from, start), end);
-            if (tau != kNever) return tau;
-            from = start + period;
-        }
-        return kNever;
     }
 
     static double pair_contact(const detail::Motion& a, const detail::Motion& b, double sigma) {
@@ -307,23 +267,48 @@ struct Simulator::Impl {
         return gap / (-approach + std::sqrt(disc));
     }
 
+    // ---- the fixed parts: one row each (reach, prediction); the rule is collide_wall ----
+
+    void predict_side_walls(const detail::Motion& m, double r, std::uint8_t flags, double,
+                            Candidate& best) const {
+        const auto wall = geometry.side_walls(m, r, flags & detail::kNearSideWalls);
+        best.offer(wall.tau, wall_prediction(wall.part));
+    }
+    void predict_ceiling(const detail::Motion& m, double r, std::uint8_t, double,
+                         Candidate& best) const {
+        best.offer(geometry.ceiling(m, r), wall_prediction(WallPart::Ceiling));
+    }
+    void predict_floor(const detail::Motion& m, double r, std::uint8_t, double horizon,
+                       Candidate& best) const {
+        best.offer(floor->contact(m, r, now, std::min(horizon, best.tau)),
+                   wall_prediction(WallPart::Floor));
+    }
+    void predict_divider(const detail::Motion& m, double r, std::uint8_t flags, double horizon,
+                         Candidate& best) const {
+        const auto part =
+            geometry.divider(m, r, std::min(horizon, best.tau), (flags & kNearRim) != 0);
+        best.offer(part.tau, wall_prediction(part.part));
+    }
+
+    struct FixedPartRow {
+        std::uint8_t reach; // the cell flags from which a sphere can touch it
+        void (Impl::*predict)(const detail::Motion&, double, std::uint8_t, double,
+                              Candidate&) const;
+    };
+    // In this order, so that the searches bounded by the best contact so far (floor,
+    // divider) come after the cheap flat walls.
+    static constexpr FixedPartRow kFixedParts[] = {
+        {detail::kNearSideWalls, &Impl::predict_side_walls},
+        {kNearCeiling, &Impl::predict_ceiling},
+        {kNearFloor, &Impl::predict_floor},
+        {kNearDivider, &Impl::predict_divider},
+    };
+
     // The fixed parts reachable from the cell; searches that need a horizon stop at it.
     void offer_walls(const detail::Motion& m, double r, std::uint8_t flags, double horizon,
                      Candidate& best) const {
-        if (flags & 15) {
-            const auto wall = geometry.side_walls(m, r, flags & 15);
-            best.offer(wall.tau, {EventType::SideWall, -1, 0, wall.which});
-        }
-        if (flags & kNearCeiling)
-            best.offer(geometry.ceiling(m, r), {EventType::Ceiling, -1, 0, 0});
-        if (flags & kNearFloor)
-            best.offer(floor_contact(m, r, std::min(horizon, best.tau)),
-                       {EventType::Floor, -1, 0, 0});
-        if (flags & kNearDivider) {
-            const auto part =
-                geometry.divider(m, r, std::min(horizon, best.tau), (flags & kNearRim) != 0);
-            best.offer(part.tau, {part.type, -1, 0, part.which});
-        }
+        for (const FixedPartRow& part : kFixedParts)
+            if (flags & part.reach) (this->*part.predict)(m, r, flags, horizon, best);
     }
 
     // Pairs with the spheres in the cells whose offsets from i's cell lie in [lo, hi].
@@ -340,7 +325,7 @@ struct Simulator::Impl {
                     for (int j = cell_head[cell_index(x, y, z)]; j >= 0; j = particles[j].next) {
                         if (j == i) continue;
                         best.offer(pair_contact(m, motion_at(j, now), r + radius(j)),
-                                   {EventType::Pair, j, particles[j].version, 0});
+                                   {EventType::Pair, WallPart::XLow, 0, j, particles[j].version});
                     }
     }
 
@@ -359,7 +344,7 @@ struct Simulator::Impl {
     // After i crossed into a new cell through `face` (its velocity unchanged), only the
     // cells that just came into reach hold new partners; the earliest contact with the
     // others is still the kept one, unless its partner has moved on since.
-    void predict_after_crossing(int i, int face) {
+    void predict_after_crossing(int i, CellFace face) {
         const Prediction& kept = other_prediction[i];
         if (kept.type == EventType::Pair && particles[kept.partner].version != kept.partner_version)
             return predict(i);
@@ -369,8 +354,8 @@ struct Simulator::Impl {
         Candidate other{other_time[i] - now, kept};
         offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other);
         std::array<int, 3> lo{-1, -1, -1}, hi{1, 1, 1};
-        const int axis = face / 2;
-        (face % 2 ? lo : hi)[axis] = (face % 2) ? 1 : -1; // the far slab only
+        const int step = upward(face) ? 1 : -1;
+        (upward(face) ? lo : hi)[axis_of(face)] = step; // the far slab only
         offer_pairs(i, m, r, lo, hi, other);
         store(i, crossing, other);
     }
@@ -428,35 +413,23 @@ struct Simulator::Impl {
         notify(EventType::Pair, i, j, e, n, va, vb);
     }
 
-    // Reflects the normal velocity off a fixed wall part with normal n (towards the centre).
-    void collide_fixed(int i, EventType type, const Vec3& n) {
+    // The rule of every fixed part: the drive's at the floor, else the normal velocity
+    // reflected with the wall restitution (normal towards the centre).
+    void collide_wall(int i, WallPart part) {
+        bring_to(i, now);
         Particle& a = particles[i];
-        const double e = elastic_by_tc(i) ? 1.0 : system.restitution.wall;
-        const Vec3 va = a.v;
-        const double vn = dot(a.v, n);
-        if (vn < 0)
-            for (int d = 0; d < 3; ++d)
-                a.v[d] -= (1 + e) * vn * n[d];
-        finish_wall_collision(i, type, e, n, va);
-    }
-
-    void collide_floor(int i) {
-        Particle& a = particles[i];
-        const Vec3 va = a.v;
-        double e = 1.0;
-        if (system.drive.kind == DriveKind::Thermal) {
-            // Re-emitted from a wall Maxwellian: flux-weighted normal speed, Gaussian tangential.
-            const double spread = std::sqrt(system.drive.temperature / mass(i));
-            a.v[0] = spread * detail::standard_normal(rng);
-            a.v[1] = spread * detail::standard_normal(rng);
-            a.v[2] = spread * std::sqrt(-2.0 * std::log(1.0 - detail::uniform01(rng)));
+        const Vec3 before = a.v;
+        const Vec3 n = geometry.normal(part, a.x);
+        double e = elastic_by_tc(i) ? 1.0 : system.restitution.wall;
+        if (part == WallPart::Floor) {
+            e = floor->collide(a.v, e, mass(i), rng);
         } else {
-            // The floor moves up at v_b at every hit (SPEC): v' = (1 + e) v_b - e v.
-            e = elastic_by_tc(i) ? 1.0 : system.restitution.wall;
-            const double vb = system.drive.floor_speed();
-            if (a.v[2] < vb) a.v[2] = (1 + e) * vb - e * a.v[2];
+            const double vn = dot(a.v, n);
+            if (vn < 0)
+                for (int d = 0; d < 3; ++d)
+                    a.v[d] -= (1 + e) * vn * n[d];
         }
-        finish_wall_collision(i, EventType::Floor, e, {0, 0, 1}, va);
+        finish_wall_collision(i, detail::event_type_of(part), e, n, before);
     }
 
     void finish_wall_collision(int i, EventType type, double e, const Vec3& n, const Vec3& before) {
@@ -471,14 +444,16 @@ struct Simulator::Impl {
     void process_next() {
         const int i = calendar.earliest();
         const Prediction event = predictions[i];
-        const double t = prediction_time[i];
+        // Stale or not, whatever follows is computed at the event's time, never at the
+        // time a caller last stopped at, so the trajectory is the same wherever it stops.
+        now = prediction_time[i];
+        at_boundary = false;
         if (event.type == EventType::Pair &&
             particles[event.partner].version != event.partner_version) {
             ++stats.stale;
             reschedule(i);
             return;
         }
-        now = t;
         ++stats.count[static_cast<int>(event.type)];
         switch (event.type) {
         case EventType::Pair:
@@ -487,37 +462,20 @@ struct Simulator::Impl {
             reschedule(event.partner);
             return;
         case EventType::CellCrossing:
-            cross_cell(i, event.which);
-            predict_after_crossing(i, event.which);
+            cross_cell(i, event.face);
+            predict_after_crossing(i, event.face);
             calendar.update(i, prediction_time[i]);
             return;
-        case EventType::SideWall:
-            bring_to(i, now);
-            collide_fixed(i, event.type, geometry.side_wall_normal(event.which));
-            break;
-        case EventType::Ceiling:
-            bring_to(i, now);
-            collide_fixed(i, event.type, {0, 0, -1});
-            break;
-        case EventType::Floor:
-            bring_to(i, now);
-            collide_floor(i);
-            break;
-        case EventType::DividerFace:
-        case EventType::HoleEdge:
-        case EventType::HoleCorner:
-            bring_to(i, now);
-            collide_fixed(i, event.type, geometry.divider_normal(event.which, particles[i].x));
-            break;
-        case EventType::Rebase:
-            break;
+        default:
+            collide_wall(i, event.part);
+            reschedule(i);
+            return;
         }
-        reschedule(i);
     }
 
-    void cross_cell(int i, int face) {
+    void cross_cell(int i, CellFace face) {
         auto ic = cell_coords(particles[i].cell);
-        ic[face / 2] += (face % 2) ? 1 : -1;
+        ic[axis_of(face)] += upward(face) ? 1 : -1;
         cell_remove(i);
         cell_insert(i, cell_index(ic[0], ic[1], ic[2]));
     }
@@ -546,27 +504,29 @@ struct Simulator::Impl {
         time_at_check = origin + now;
     }
 
-    // All spheres brought to `now`, which becomes the new time origin; cells and the
-    // calendar are rebuilt from the positions alone, so that a run resumed from this
-    // state continues exactly as this one does.
+    // At the next boundary of the grid: every sphere brought there, which becomes the
+    // new time origin; cells and the calendar are rebuilt from the positions alone, so
+    // that a run resumed from this state continues exactly as this one does.
     void rebase() {
+        process_until(options.rebase_interval);
         for (std::size_t i = 0; i < particles.size(); ++i) {
             bring_to(static_cast<int>(i), now);
             particles[i].t = 0;
             particles[i].last_collision -= now;
         }
-        origin += now;
-        set_floor_phase();
+        set_origin(origin + now);
         now = 0;
-        ++stats.count[static_cast<int>(EventType::Rebase)];
         rebuild();
     }
 
-    // The saw-tooth phase at the time origin (fmod is exact, so a resumed run agrees).
-    void set_floor_phase() {
-        if (system.drive.kind == DriveKind::SawTooth)
-            floor_phase = std::fmod(origin, system.drive.period());
+    void set_origin(double t) {
+        origin = t;
+        floor->set_origin(t);
     }
+
+    // The boundaries are reached by adding the interval, exactly as rebase() moves the
+    // origin, so a scheduled boundary is one the simulator will stop at.
+    double next_boundary() const { return origin + options.rebase_interval; }
 
     void rebuild() {
         std::fill(cell_head.begin(), cell_head.end(), -1);
@@ -581,14 +541,13 @@ struct Simulator::Impl {
         calendar.reset(prediction_time);
         events_until_check = kCollapseWindow;
         time_at_check = origin;
+        at_boundary = true;
     }
 
     void advance_to(double t_absolute) {
-        while (t_absolute - origin > options.rebase_interval) {
-            process_until(options.rebase_interval);
+        while (t_absolute >= next_boundary())
             rebase();
-        }
-        process_until(t_absolute - origin);
+        if (t_absolute - origin > now) process_until(t_absolute - origin);
     }
 };
 
@@ -618,8 +577,7 @@ Simulator::Simulator(const System& system, const EngineOptions& options, const E
     rng_text >> impl_->rng;
     if (!rng_text) throw InputError("checkpoint: unreadable random-number state");
     impl_->stats = state.stats;
-    impl_->origin = state.time;
-    impl_->set_floor_phase();
+    impl_->set_origin(state.time);
     impl_->rebuild();
 }
 
@@ -643,10 +601,23 @@ void Simulator::advance_to(double t) {
 
 void Simulator::advance_events(std::uint64_t count) {
     for (std::uint64_t k = 0; k < count; ++k) {
-        if (impl_->now > impl_->options.rebase_interval) impl_->rebase();
+        while (impl_->calendar.earliest_time() > impl_->options.rebase_interval)
+            impl_->rebase();
         impl_->process_next();
         impl_->guard_against_collapse();
     }
+}
+
+bool Simulator::at_boundary() const {
+    return impl_->at_boundary;
+}
+
+double Simulator::boundary_at_or_after(double t) const {
+    if (impl_->at_boundary && t <= impl_->origin) return impl_->origin;
+    double boundary = impl_->next_boundary();
+    while (boundary < t)
+        boundary += impl_->options.rebase_interval;
+    return boundary;
 }
 
 double Simulator::time() const {
@@ -662,7 +633,7 @@ const EventStats& Simulator::stats() const {
     return impl_->stats;
 }
 double Simulator::floor_height() const {
-    return impl_->floor_height_at(impl_->now);
+    return impl_->floor->height_at(impl_->now);
 }
 
 Counts Simulator::counts() const {
@@ -716,8 +687,9 @@ std::uint8_t Simulator::species_of(int i) const {
     return impl_->particles[i].species;
 }
 
-EngineState Simulator::checkpoint() {
-    impl_->rebase();
+EngineState Simulator::checkpoint() const {
+    if (!impl_->at_boundary)
+        throw std::logic_error("Simulator::checkpoint: not at a boundary of the rebase grid");
     EngineState s;
     s.time = impl_->origin;
     const std::size_t n = impl_->particles.size();

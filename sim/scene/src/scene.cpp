@@ -1,5 +1,7 @@
 #include "granclock/scene.hpp"
 
+#include "granclock/drives.hpp"
+
 namespace granclock {
 namespace {
 
@@ -34,22 +36,24 @@ Species read_species(SceneReader& r, const std::string& table, const Species& fa
     return s;
 }
 
+// The drive named by drive.kind, with the keys of its row in the engine's catalogue.
 Drive read_drive(SceneReader& r) {
+    std::vector<std::string> names;
+    for (const DriveInfo* drive : drive_catalog())
+        names.emplace_back(drive->name);
+    const DriveInfo& info = *find_drive(r.text("drive.kind", names.front(), names));
     Drive d;
-    const std::string kind =
-        r.text("drive.kind", "zero-amplitude", {"zero-amplitude", "saw-tooth", "thermal"});
-    d.kind = kind == "saw-tooth" ? DriveKind::SawTooth
-             : kind == "thermal" ? DriveKind::Thermal
-                                 : DriveKind::ZeroAmplitude;
-    d.vb = r.number("drive.vb", d.vb, non_negative());
-    d.amplitude =
-        r.number("drive.amplitude", d.kind == DriveKind::SawTooth ? 0.1 : 0.0, non_negative());
-    d.temperature = r.number("drive.temperature", d.temperature, positive());
-    if (d.kind == DriveKind::SawTooth && (d.amplitude <= 0 || d.vb <= 0))
-        throw r.error("drive.amplitude",
-                      "a saw-tooth floor needs amplitude > 0 and vb > 0 (use kind = "
-                      "\"zero-amplitude\" for the A -> 0 limit)");
+    d.kind = info.kind;
+    for (const DriveParameter& p : info.parameters)
+        d.*p.field =
+            r.number(std::string(p.key), p.fallback, p.zero_allowed ? non_negative() : positive());
     return d;
+}
+
+// What a drive needs of the whole system, checked once the system is known.
+void check_drive(SceneReader& r, const System& system) {
+    const auto [key, message] = drive_info(system.drive.kind).check(system);
+    if (!key.empty()) throw r.error(key, message);
 }
 
 Restitution read_restitution(SceneReader& r) {
@@ -102,6 +106,7 @@ Scene read_scene(SceneReader& r) {
     scene.system.restitution = read_restitution(r);
     scene.system.drive = read_drive(r);
     scene.system.gravity = r.number("gravity", scene.system.gravity, positive());
+    check_drive(r, scene.system);
     scene.initial = read_initial(r, scene.system);
     scene.outputs = read_outputs(r);
     scene.engine.cell_size = r.number("engine.cell_size", scene.engine.cell_size, non_negative());

@@ -3,65 +3,15 @@
 // times kept relative to a moving origin. No time step anywhere.
 #pragma once
 
-#include "granclock/scene.hpp"
+#include "granclock/engine_types.hpp"
 #include "granclock/system.hpp"
 
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <string>
-#include <string_view>
 #include <vector>
 
 namespace granclock {
-
-enum class EventType : int {
-    Pair,         // sphere-sphere contact
-    SideWall,     // the four outer side walls x = 0, x = L, y = 0, y = depth
-    Ceiling,      // z = height
-    Floor,        // the driven floor
-    DividerFace,  // the solid face of the divider
-    HoleEdge,     // one of the hole's four edges
-    HoleCorner,   // one of the hole's four corners
-    CellCrossing, // a sphere's centre leaves its cell
-    Rebase,       // all spheres brought to one time, calendar rebuilt
-};
-inline constexpr int kEventTypeCount = 9;
-std::string_view event_type_name(EventType type);
-
-struct EventStats {
-    std::array<std::uint64_t, kEventTypeCount> count{};
-    std::uint64_t stale = 0; // predictions popped after a partner changed (lazy invalidation)
-
-    std::uint64_t of(EventType type) const { return count[static_cast<int>(type)]; }
-    std::uint64_t collisions() const; // sphere-sphere plus sphere-wall, floor included
-    std::uint64_t total() const;      // every processed event, cell crossings included
-};
-
-// Populations at one instant; left means centre x < divider.
-struct Counts {
-    double time = 0;
-    std::array<int, 2> left{};  // N_{1,l}, N_{2,l}
-    std::array<int, 2> right{}; // N_{1,r}, N_{2,r}
-};
-
-struct Energy {
-    double time = 0;
-    double kinetic = 0;
-    double potential = 0; // m g z, from z = 0
-    double total() const { return kinetic + potential; }
-};
-
-// The full dynamic state, all at one time: enough to continue a run bit for bit.
-struct EngineState {
-    double time = 0;
-    std::vector<std::uint8_t> species;        // per particle: kSmall or kLarge
-    std::vector<double> position;             // 3N, x y z
-    std::vector<double> velocity;             // 3N
-    std::vector<double> since_last_collision; // N, for the TC model (inf: never)
-    std::string rng_state;                    // std::mt19937_64 in its text form
-    EventStats stats;
-};
 
 class Simulator {
   public:
@@ -78,11 +28,20 @@ class Simulator {
     Simulator& operator=(Simulator&&) noexcept;
     ~Simulator();
 
-    // Processes every event up to absolute time t (> time()). Throws RunError when
+    // Processes every event up to absolute time t; nothing when t <= time(). Times are
+    // rebased at every boundary of the rebase grid passed or reached, whatever t is, so
+    // the trajectory does not depend on where a caller stops. Throws RunError when
     // simulated time stops advancing (inelastic collapse the TC model did not stop).
     void advance_to(double t);
-    // Processes exactly `count` events (tests and benchmarks).
+    // Processes exactly `count` events (tests and benchmarks), rebasing on the same grid.
     void advance_events(std::uint64_t count);
+
+    // The rebase grid: origin, origin + interval, ... (engine.rebase_interval).
+    // True right after a rebase, before any later event: the only times a state can be
+    // saved and resumed bit for bit.
+    bool at_boundary() const;
+    // The first boundary at or after absolute time t (t itself only when at_boundary()).
+    double boundary_at_or_after(double t) const;
 
     double time() const;
     int particle_count() const;
@@ -99,9 +58,9 @@ class Simulator {
     double floor_height() const;               // the floor's z at time()
     const EventStats& stats() const;
 
-    // Brings every sphere to time() and rebuilds the calendar; then returns the state.
-    // A run resumed from this state continues exactly as this one does.
-    EngineState checkpoint();
+    // The state at a boundary (at_boundary() must hold; std::logic_error otherwise). A
+    // run resumed from it continues exactly as this one does.
+    EngineState checkpoint() const;
 
     // Called after each collision (tests check conservation laws); null by default.
     struct CollisionRecord {

@@ -1,6 +1,7 @@
 // A scene: the physical system, the first state and what the run should write.
 #pragma once
 
+#include "granclock/engine_types.hpp"
 #include "granclock/scene_reader.hpp"
 #include "granclock/system.hpp"
 
@@ -16,11 +17,6 @@ struct Outputs {
     double energy_interval = 0.0;     // total energy samples
     double checkpoint_interval = 0.0; // full state (always one at the end)
     std::string file;                 // run file; empty: out/<name>.h5
-};
-
-struct EngineOptions {
-    double cell_size = 0.0;      // 0: chosen from the largest contact distance
-    double rebase_interval = 50; // how often times are re-expressed from a new origin
 };
 
 struct Scene {

@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-namespace granclock::cli {
+namespace granclock {
 
 class MovieRecorder {
   public:
@@ -38,4 +38,4 @@ class MovieRecorder {
     std::unique_ptr<MoviePipeline> pipeline_;
 };
 
-} // namespace granclock::cli
+} // namespace granclock

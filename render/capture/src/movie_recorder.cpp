@@ -1,8 +1,8 @@
-#include "movie_recorder.hpp"
+#include "granclock/movie_recorder.hpp"
 
 #include "granclock/populations.hpp"
 
-namespace granclock::cli {
+namespace granclock {
 namespace {
 
 // One per worker thread: its own GL context, composer and image buffers.
@@ -77,4 +77,4 @@ std::string MovieRecorder::finish() {
     return settings_.file;
 }
 
-} // namespace granclock::cli
+} // namespace granclock

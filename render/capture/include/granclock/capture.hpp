@@ -1,0 +1,63 @@
+// Pictures as samplers of the run loop: stills at the times a scene names, and a movie
+// (the 3D view beside the count plot). Live runs and stored runs film alike.
+#pragma once
+
+#include "granclock/movie_recorder.hpp"
+#include "granclock/render_scene.hpp"
+#include "granclock/run_loop.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace granclock {
+
+// A movie frame at every movie frame interval; the count plot shows the log's counts.
+// The encoder starts with the run (start()), when the spheres are known.
+class MovieSampler final : public Sampler {
+  public:
+    MovieSampler(MovieSettings settings, render::RenderOptions view, Scene scene)
+        : settings_(std::move(settings)), view_(std::move(view)), scene_(std::move(scene)) {}
+    double next_time() const override { return recorder_ ? recorder_->next_time() : kNoSample; }
+    void start(const Trajectory& trajectory, const RunLog&) override;
+    void capture(const Trajectory& trajectory, RunLog& log) override;
+    std::vector<std::string> finish() override;
+    std::size_t frames() const { return frames_; }
+
+  private:
+    MovieSettings settings_;
+    render::RenderOptions view_;
+    Scene scene_;
+    std::vector<std::uint8_t> species_; // read by the recorder's workers
+    std::unique_ptr<MovieRecorder> recorder_;
+    std::size_t counts_seen_ = 0;
+    std::size_t frames_ = 0;
+};
+
+// One PNG at each of the scene's [stills] times still ahead of the run.
+class StillsSampler final : public Sampler {
+  public:
+    StillsSampler(render::Stills stills, std::string scene_name);
+    double next_time() const override;
+    void start(const Trajectory& trajectory, const RunLog&) override;
+    void capture(const Trajectory& trajectory, RunLog&) override;
+    std::vector<std::string> finish() override { return written_; }
+
+  private:
+    render::Stills stills_;
+    std::string scene_name_;
+    std::size_t next_ = 0;
+    render::Renderer renderer_; // no GL context until the first still
+    std::vector<std::string> written_;
+};
+
+struct PictureRequest {
+    std::string movie_file; // --movie: a movie even if the scene asks for none
+};
+
+// The samplers of a scene's [movie] and [stills] tables (and [camera], [colours]). Makes
+// no GL context and no encoder unless the scene or the request asks for pictures.
+std::vector<std::unique_ptr<Sampler>> picture_samplers(SceneReader& reader, const Scene& scene,
+                                                       const PictureRequest& request);
+
+} // namespace granclock

@@ -1,0 +1,73 @@
+#include "granclock/capture.hpp"
+
+namespace granclock {
+
+void MovieSampler::start(const Trajectory& trajectory, const RunLog&) {
+    species_ = trajectory.species();
+    recorder_ = std::make_unique<MovieRecorder>(settings_, view_, scene_, species_);
+}
+
+void MovieSampler::capture(const Trajectory& trajectory, RunLog& log) {
+    for (; counts_seen_ < log.counts.size(); ++counts_seen_)
+        recorder_->on_counts(log.counts[counts_seen_]);
+    std::vector<float> positions;
+    trajectory.positions(positions);
+    const bool by_speed = view_.colours.by == render::ColourBy::Speed;
+    recorder_->add(trajectory.time(), std::move(positions),
+                   by_speed ? trajectory.speeds() : std::vector<float>{},
+                   trajectory.floor_height());
+    ++frames_;
+}
+
+std::vector<std::string> MovieSampler::finish() {
+    if (!recorder_) return {};
+    const std::string file = recorder_->finish();
+    recorder_.reset();
+    return {file};
+}
+
+StillsSampler::StillsSampler(render::Stills stills, std::string scene_name)
+    : stills_(std::move(stills)), scene_name_(std::move(scene_name)) {}
+
+double StillsSampler::next_time() const {
+    return next_ < stills_.times.size() ? stills_.times[next_] : kNoSample;
+}
+
+// A resumed run draws only what lies ahead.
+void StillsSampler::start(const Trajectory& trajectory, const RunLog&) {
+    while (next_ < stills_.times.size() && stills_.times[next_] < trajectory.time())
+        ++next_;
+}
+
+void StillsSampler::capture(const Trajectory& trajectory, RunLog&) {
+    std::vector<float> positions, speeds;
+    trajectory.positions(positions);
+    if (stills_.options.colours.by == render::ColourBy::Speed) speeds = trajectory.speeds();
+    const std::string path = stills_.path_for(scene_name_, trajectory.time());
+    render::write_still(renderer_,
+                        render::frame_of(trajectory.system(), positions, trajectory.species(),
+                                         trajectory.floor_height(), speeds),
+                        stills_.options, path);
+    written_.push_back(path);
+    ++next_;
+}
+
+std::vector<std::unique_ptr<Sampler>> picture_samplers(SceneReader& reader, const Scene& scene,
+                                                       const PictureRequest& request) {
+    render::Stills stills = render::read_stills(reader);
+    MovieSettings movie = read_movie_settings(reader, "media/" + scene.name + ".mp4");
+    if (!request.movie_file.empty()) {
+        MovieOverrides overrides;
+        overrides.file = request.movie_file;
+        apply_overrides(movie, overrides);
+        movie.enabled = true;
+    }
+    std::vector<std::unique_ptr<Sampler>> samplers;
+    if (movie.enabled)
+        samplers.push_back(std::make_unique<MovieSampler>(movie, stills.options, scene));
+    if (!stills.times.empty())
+        samplers.push_back(std::make_unique<StillsSampler>(std::move(stills), scene.name));
+    return samplers;
+}
+
+} // namespace granclock

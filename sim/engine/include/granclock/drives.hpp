@@ -1,0 +1,46 @@
+// The floor drives the engine offers, one row each: the name a scene gives in
+// drive.kind, the [drive] keys it reads, and the factory of its engine part (contact
+// prediction, collision rule, reach). A drive lives in one file of src/drives/ and one
+// line of src/drives/drive_table.cpp (docs/drives.md).
+#pragma once
+
+#include "granclock/system.hpp"
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace granclock {
+
+namespace detail {
+class FloorDrive;
+}
+
+// One [drive] key and the Drive field it sets.
+struct DriveParameter {
+    std::string_view key; // full scene key, e.g. "drive.amplitude"
+    double Drive::*field;
+    double fallback;
+    bool zero_allowed;        // else the value must be > 0
+    std::string_view meaning; // one line for the docs and for errors
+};
+
+struct DriveInfo {
+    DriveKind kind;
+    std::string_view name; // drive.kind in scenes and run files
+    std::string_view summary;
+    std::span<const DriveParameter> parameters;
+    // Checks that need the whole system (e.g. the stroke against the box); returns the
+    // offending key and a message, or an empty key when the drive is fine.
+    std::pair<std::string, std::string> (*check)(const System& system);
+    std::unique_ptr<detail::FloorDrive> (*make)(const System& system);
+};
+
+// Every drive, in the order the docs list them.
+std::span<const DriveInfo* const> drive_catalog();
+const DriveInfo& drive_info(DriveKind kind);
+// Null when no drive has that name.
+const DriveInfo* find_drive(std::string_view name);
+
+} // namespace granclock

@@ -1,0 +1,76 @@
+// A saw-tooth floor: it rises at v_b from z = 0 to the amplitude A, then drops back at
+// once, with period A / v_b.
+#include "../floor_drive.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace granclock::detail {
+namespace {
+
+class SawToothFloor final : public FloorDrive {
+  public:
+    explicit SawToothFloor(const System& s)
+        : stroke_(s.drive.amplitude), speed_(s.drive.floor_speed()), period_(s.drive.period()) {}
+
+    double stroke() const override { return stroke_; }
+    // fmod is exact, so a run resumed at this origin has the same phase.
+    void set_origin(double origin) override { phase_ = std::fmod(origin, period_); }
+    double height_at(double now) const override {
+        return speed_ * std::fmod(now + phase_, period_);
+    }
+
+    // Within each period the floor rises at v_b, so the gap is a quadratic there; periods
+    // are searched one by one, from when the sphere is low enough.
+    double contact(const Motion& m, double r, double now, double horizon) const override {
+        double from =
+            m.p[2] - r > stroke_ ? time_to_fall_to(m.p[2], m.v[2], m.g, stroke_ + r) : 0.0;
+        // Periods are counted, not recomputed from `from`, so round-off cannot repeat one.
+        for (double k = std::floor((now + from + phase_) / period_); from <= horizon; ++k) {
+            const double start = k * period_ - phase_ - now; // period start, from now
+            const double end = std::min(start + period_, horizon);
+            const Polynomial gap{{m.p[2] - r + speed_ * start, m.v[2] - speed_, -0.5 * m.g}, 2};
+            const double tau = first_contact(gap, std::max(from, start), end);
+            if (tau != kNever) return tau;
+            from = start + period_;
+        }
+        return kNever;
+    }
+
+    double collide(Vec3& v, double e, double, std::mt19937_64&) const override {
+        return moving_floor_bounce(v, e, speed_);
+    }
+
+  private:
+    double stroke_, speed_, period_;
+    double phase_ = 0; // the phase at local time 0, in [0, period)
+};
+
+constexpr DriveParameter kParameters[] = {
+    {"drive.vb", &Drive::vb, 0.72, false, "V_b, the floor's rising speed in units of sqrt(4 g r1)"},
+    {"drive.amplitude", &Drive::amplitude, 0.1, false, "A, the stroke; the period is A / v_b"},
+};
+
+// The floor at its top must leave room for the largest sphere below the ceiling.
+std::pair<std::string, std::string> check_stroke(const System& s) {
+    const double room = s.container.height - 2 * s.max_radius();
+    if (s.drive.amplitude < room) return {};
+    return {"drive.amplitude", "the stroke " + std::to_string(s.drive.amplitude) +
+                                   " leaves no room below the ceiling; it must be below " +
+                                   std::to_string(room)};
+}
+
+} // namespace
+
+const DriveInfo kSawToothDrive{
+    DriveKind::SawTooth,
+    "saw-tooth",
+    "floor rises at v_b from 0 to the amplitude A, then drops back at once",
+    kParameters,
+    check_stroke,
+    [](const System& s) -> std::unique_ptr<FloorDrive> {
+        return std::make_unique<SawToothFloor>(s);
+    },
+};
+
+} // namespace granclock::detail

@@ -1,0 +1,36 @@
+// The zero-amplitude limit of the saw-tooth (the default): the floor stays at z = 0, and
+// every hit gives the kick of a floor rising at v_b.
+#include "../floor_drive.hpp"
+
+namespace granclock::detail {
+namespace {
+
+class ZeroAmplitudeFloor final : public FloorDrive {
+  public:
+    explicit ZeroAmplitudeFloor(const System& s) : speed_(s.drive.floor_speed()) {}
+    double collide(Vec3& v, double e, double, std::mt19937_64&) const override {
+        return moving_floor_bounce(v, e, speed_);
+    }
+
+  private:
+    double speed_;
+};
+
+constexpr DriveParameter kParameters[] = {
+    {"drive.vb", &Drive::vb, 0.72, true, "V_b, the floor speed in units of sqrt(4 g r1)"},
+};
+
+} // namespace
+
+const DriveInfo kZeroAmplitudeDrive{
+    DriveKind::ZeroAmplitude,
+    "zero-amplitude",
+    "floor fixed at z = 0; every hit gives the kick of a floor rising at v_b",
+    kParameters,
+    [](const System&) { return std::pair<std::string, std::string>{}; },
+    [](const System& s) -> std::unique_ptr<FloorDrive> {
+        return std::make_unique<ZeroAmplitudeFloor>(s);
+    },
+};
+
+} // namespace granclock::detail

@@ -1,0 +1,43 @@
+// The engine part of a floor drive: where the floor is, when a falling sphere meets it,
+// and what the hit does to the sphere. Times are local (from the engine's time origin).
+#pragma once
+
+#include "geometry.hpp"
+#include "granclock/drives.hpp"
+
+#include <random>
+
+namespace granclock::detail {
+
+class FloorDrive {
+  public:
+    virtual ~FloorDrive() = default;
+
+    // Reach: the highest z the floor's surface gets to. Cells within a sphere radius of
+    // it look for floor contacts.
+    virtual double stroke() const { return 0.0; }
+    // The time origin moved to `origin` (absolute): a drive with a phase keeps it exact.
+    virtual void set_origin(double /*origin*/) {}
+    virtual double height_at(double /*now*/) const { return 0.0; }
+    // Prediction: the first tau in [0, horizon] (from local time `now`) at which a sphere
+    // of radius r in flight m touches the floor; kNever if none.
+    virtual double contact(const Motion& m, double r, double /*now*/, double /*horizon*/) const {
+        return time_to_fall_to(m.p[2], m.v[2], m.g, r);
+    }
+    // Rule: the velocity after the hit of a sphere of `mass`, for the restitution `e` the
+    // TC model allows; returns the coefficient it applied (1 where none applies).
+    virtual double collide(Vec3& v, double e, double mass, std::mt19937_64& rng) const = 0;
+};
+
+// The rule of a floor moving up at speed u when hit: v' = (1 + e) u - e v.
+inline double moving_floor_bounce(Vec3& v, double e, double u) {
+    if (v[2] < u) v[2] = (1 + e) * u - e * v[2];
+    return e;
+}
+
+// Each drive's row, defined in its own file under drives/.
+extern const DriveInfo kZeroAmplitudeDrive;
+extern const DriveInfo kSawToothDrive;
+extern const DriveInfo kThermalDrive;
+
+} // namespace granclock::detail

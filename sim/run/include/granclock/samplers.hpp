@@ -1,0 +1,86 @@
+// The samplers of a run's own outputs: counts, energies, frames and checkpoints. (The
+// pictures, stills and the live movie, are samplers of the capture library.)
+#pragma once
+
+#include "granclock/run_loop.hpp"
+#include "granclock/runfile.hpp"
+#include "granclock/simulator.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace granclock {
+
+// Populations N_{i,l}, N_{i,r}: into the log, and into the run file when one is given.
+class CountSampler final : public Sampler {
+  public:
+    CountSampler(const Simulator& sim, Schedule schedule, RunWriter* writer)
+        : sim_(sim), schedule_(schedule), writer_(writer) {}
+    double next_time() const override { return schedule_.next(); }
+    void capture(const Trajectory&, RunLog& log) override;
+
+  private:
+    const Simulator& sim_;
+    Schedule schedule_;
+    RunWriter* writer_;
+};
+
+// The count samples of a stored run, handed to the log at their times.
+class StoredCountSampler final : public Sampler {
+  public:
+    explicit StoredCountSampler(std::vector<Counts> counts) : counts_(std::move(counts)) {}
+    double next_time() const override {
+        return next_ < counts_.size() ? counts_[next_].time : kNoSample;
+    }
+    void capture(const Trajectory&, RunLog& log) override {
+        log.counts.push_back(counts_[next_++]);
+    }
+
+  private:
+    std::vector<Counts> counts_;
+    std::size_t next_ = 0;
+};
+
+class EnergySampler final : public Sampler {
+  public:
+    EnergySampler(const Simulator& sim, Schedule schedule, RunWriter& writer)
+        : sim_(sim), schedule_(schedule), writer_(writer) {}
+    double next_time() const override { return schedule_.next(); }
+    void capture(const Trajectory&, RunLog&) override;
+
+  private:
+    const Simulator& sim_;
+    Schedule schedule_;
+    RunWriter& writer_;
+};
+
+// All sphere centres (float32) and the floor's height.
+class FrameSampler final : public Sampler {
+  public:
+    FrameSampler(Schedule schedule, RunWriter& writer) : schedule_(schedule), writer_(writer) {}
+    double next_time() const override { return schedule_.next(); }
+    void capture(const Trajectory& trajectory, RunLog&) override;
+
+  private:
+    Schedule schedule_;
+    RunWriter& writer_;
+};
+
+// The full state, at the first boundary of the rebase grid at or after each multiple of
+// the interval: a checkpoint is always one the run can continue from bit for bit.
+class CheckpointSampler final : public Sampler {
+  public:
+    CheckpointSampler(const Simulator& sim, Schedule schedule, RunWriter& writer)
+        : sim_(sim), due_(schedule), writer_(writer) {}
+    double next_time() const override {
+        return due_.next() == kNoSample ? kNoSample : sim_.boundary_at_or_after(due_.next());
+    }
+    void capture(const Trajectory& trajectory, RunLog&) override;
+
+  private:
+    const Simulator& sim_;
+    Schedule due_;
+    RunWriter& writer_;
+};
+
+} // namespace granclock
