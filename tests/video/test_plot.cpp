@@ -194,7 +194,7 @@ TEST_CASE("orbit plot: square axes in the n_1r-n_2r plane, the orbit where it sh
 TEST_CASE("plot files: PDF, SVG and PNG by extension, written whole", "[plot]") {
     const auto folder = testing::scratch_folder("plots");
     const CountSeries series = sine_series();
-    FlowDiagram flow;
+    FlowPlot flow;
     for (int i = 1; i < 10; ++i)
         for (int j = 1; j < 10; ++j)
             flow.field.push_back({{i / 10.0, j / 10.0}, {0.5 - i / 10.0, 0.5 - j / 10.0}});
@@ -213,7 +213,7 @@ TEST_CASE("plot files: PDF, SVG and PNG by extension, written whole", "[plot]") 
     save_count_plot((folder / "counts.svg").string(), series);
     save_count_plot((folder / "counts.png").string(), series);
     save_orbit((folder / "orbit.pdf").string(), series);
-    save_flow_diagram((folder / "flow.svg").string(), flow);
+    save_flow_plot((folder / "flow.svg").string(), flow);
     CHECK(head(folder / "counts.pdf", 5) == "%PDF-");
     CHECK(head(folder / "counts.svg", 400).find("<svg") != std::string::npos);
     CHECK(head(folder / "counts.png", 8) == "\x89PNG\r\n\x1a\n");

@@ -92,10 +92,10 @@ DataToDevice PlotCanvas::draw_orbit(const CountSeries& series, const OrbitPlotOp
             return plot::draw_orbit(cr, text, style, area, series, options);
         });
 }
-DataToDevice PlotCanvas::draw_flow_diagram(const FlowDiagram& diagram) {
+DataToDevice PlotCanvas::draw_flow_plot(const FlowPlot& diagram) {
     return impl_->draw(
         [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-            return plot::draw_flow_diagram(cr, text, style, area, diagram);
+            return plot::draw_flow_plot(cr, text, style, area, diagram);
         });
 }
 
@@ -208,10 +208,10 @@ void save_orbit(const std::string& path, const CountSeries& series, const OrbitP
                     plot::draw_orbit(cr, text, style, area, series, options);
                 });
 }
-void save_flow_diagram(const std::string& path, const FlowDiagram& diagram, FigureSize size) {
+void save_flow_plot(const std::string& path, const FlowPlot& diagram, FigureSize size) {
     save_figure(path, size,
                 [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-                    plot::draw_flow_diagram(cr, text, style, area, diagram);
+                    plot::draw_flow_plot(cr, text, style, area, diagram);
                 });
 }
 

@@ -65,7 +65,7 @@ DataToDevice draw_count_plot(cairo_t* cr, TextPainter& text, const Style& style,
                              const CountSeries& series, const CountPlotOptions& options);
 DataToDevice draw_orbit(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
                         const CountSeries& series, const OrbitPlotOptions& options);
-DataToDevice draw_flow_diagram(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
-                               const FlowDiagram& diagram);
+DataToDevice draw_flow_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                            const FlowPlot& diagram);
 
 } // namespace granclock::plot

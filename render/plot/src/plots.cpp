@@ -188,8 +188,8 @@ DataToDevice draw_orbit(cairo_t* cr, TextPainter& text, const Style& style, Rect
     return map;
 }
 
-DataToDevice draw_flow_diagram(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
-                               const FlowDiagram& diagram) {
+DataToDevice draw_flow_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                            const FlowPlot& diagram) {
     const DataToDevice map = draw_axes(cr, text, style, outer, fraction_plane(diagram.title));
     cairo_save(cr);
     clip_to(cr, map.area);

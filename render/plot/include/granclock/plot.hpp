@@ -77,17 +77,17 @@ struct FlowArrow {
     Point at;      // (n_{1r}, n_{2r})
     Point towards; // (dn_{1r}/dt, dn_{2r}/dt); only the direction is drawn
 };
-struct FixedPoint {
+struct PlotFixedPoint {
     Point at;
     std::string label; // e.g. "A", "B", "O"
     bool stable = true;
 };
-struct FlowDiagram {
+struct FlowPlot {
     std::vector<FlowArrow> field;
     std::vector<Polyline> small_nullcline; // dn_{1l}/dt = 0, dashed
     std::vector<Polyline> large_nullcline; // dn_{2r}/dt = 0, dash-dot
     std::vector<Polyline> trajectories;    // gray
-    std::vector<FixedPoint> fixed_points;
+    std::vector<PlotFixedPoint> fixed_points;
     std::string title;
 };
 
@@ -106,7 +106,7 @@ class PlotCanvas {
 
     DataToDevice draw_count_plot(const CountSeries& series, const CountPlotOptions& options);
     DataToDevice draw_orbit(const CountSeries& series, const OrbitPlotOptions& options);
-    DataToDevice draw_flow_diagram(const FlowDiagram& diagram);
+    DataToDevice draw_flow_plot(const FlowPlot& diagram);
     // One line of Pango markup, left-aligned and centred vertically (movie captions).
     void draw_text_line(const std::string& markup);
 
@@ -131,7 +131,6 @@ void save_count_plot(const std::string& path, const CountSeries& series,
                      const CountPlotOptions& options = {}, FigureSize size = {});
 void save_orbit(const std::string& path, const CountSeries& series,
                 const OrbitPlotOptions& options = {}, FigureSize size = {252, 252});
-void save_flow_diagram(const std::string& path, const FlowDiagram& diagram,
-                       FigureSize size = {252, 252});
+void save_flow_plot(const std::string& path, const FlowPlot& diagram, FigureSize size = {252, 252});
 
 } // namespace granclock
