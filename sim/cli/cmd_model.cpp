@@ -89,9 +89,9 @@ int integrate_command(const ModelArgs& a) {
                 at.time_integrated);
     if (at.state == flux::Regime::OSC) {
         std::printf("period: %.6g\n", at.period);
-        const char* names[] = {"n1l", "n1r", "n2l", "n2r"};
-        for (int c = 0; c < 4; ++c)
-            std::printf("  %s in [%.6f, %.6f]\n", names[c], at.min[c], at.max[c]);
+        for (std::size_t c = 0; c < flux::kPopulationNames.size(); ++c)
+            std::printf("  %s in [%.6f, %.6f]\n", std::string(flux::kPopulationNames[c]).c_str(),
+                        at.min[c], at.max[c]);
     } else {
         std::printf("end: n1l = %.6f  n2l = %.6f\n", at.end[0], at.end[1]);
     }
@@ -126,9 +126,9 @@ ScanSpec parse_scan(const std::string& text) {
     };
     const auto eq = text.find('=');
     if (eq == std::string::npos) throw fail();
-    const std::string name = text.substr(0, eq);
-    if (name != "D" && name != "vb") throw fail();
-    ScanSpec s{name == "D" ? flux::ScanVariable::D : flux::ScanVariable::Vb, 0, 0, 0};
+    const auto variable = flux::scan_variable_from_string(text.substr(0, eq));
+    if (!variable) throw fail();
+    ScanSpec s{*variable, 0, 0, 0};
     double* fields[] = {&s.from, &s.to, &s.step};
     std::size_t pos = eq + 1;
     for (int k = 0; k < 3; ++k) {
@@ -211,7 +211,7 @@ void add_common(CLI::App* app, ModelArgs& a, bool scene_required) {
     auto* vb = app->add_option("--vb", a.vb, "use this V_b (units of sqrt(4 g r1))");
     d->excludes(vb);
     app->add_option("--method", a.method, "auto, explicit (dopri5) or stiff (rosenbrock4)")
-        ->check(CLI::IsMember({"auto", "explicit", "stiff"}));
+        ->check(CLI::IsMember(flux::method_names()));
     app->add_flag("--json", a.json, "print one JSON object on stdout");
 }
 

@@ -11,15 +11,17 @@
 namespace granclock::flux {
 
 std::string to_string(Regime s) {
-    switch (s) {
-    case Regime::HOM:
-        return "HOM";
-    case Regime::ASC:
-        return "ASC";
-    case Regime::OSC:
-        return "OSC";
-    }
-    return "?";
+    return std::string(std::ranges::find(kRegimeNames, s, &RegimeName::first)->second);
+}
+
+std::string to_string(ScanVariable v) {
+    return std::string(std::ranges::find(kScanVariableNames, v, &ScanVariableName::first)->second);
+}
+
+std::optional<ScanVariable> scan_variable_from_string(const std::string& text) {
+    const auto found = std::ranges::find(kScanVariableNames, text, &ScanVariableName::second);
+    if (found == kScanVariableNames.end()) return std::nullopt;
+    return found->first;
 }
 
 namespace {

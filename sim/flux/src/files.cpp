@@ -92,9 +92,8 @@ void write_time_series(const std::string& path, const FluxModel& model, const At
         g.set_number("period", run.attractor.state == Regime::OSC ? run.attractor.period : 0.0);
         write_dataset(g, "time", run.trajectory.time);
         const auto c = columns(run.trajectory);
-        const char* names[] = {"n1l", "n1r", "n2l", "n2r"};
-        for (int k = 0; k < 4; ++k)
-            write_dataset(g, names[k], c[k]);
+        for (std::size_t k = 0; k < kPopulationNames.size(); ++k)
+            write_dataset(g, std::string(kPopulationNames[k]), c[k]);
     });
 }
 

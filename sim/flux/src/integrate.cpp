@@ -9,28 +9,30 @@
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace granclock::flux {
 namespace odeint = boost::numeric::odeint;
 
 std::string to_string(Method m) {
-    switch (m) {
-    case Method::Auto:
-        return "auto";
-    case Method::Explicit:
-        return "explicit";
-    case Method::Stiff:
-        return "stiff";
-    }
-    return "?";
+    return std::string(std::ranges::find(kMethodNames, m, &MethodName::first)->second);
 }
 
 Method method_from_string(const std::string& text) {
-    if (text == "auto") return Method::Auto;
-    if (text == "explicit") return Method::Explicit;
-    if (text == "stiff") return Method::Stiff;
-    throw InputError("method \"" + text + "\": allowed are auto, explicit, stiff");
+    const auto found = std::ranges::find(kMethodNames, text, &MethodName::second);
+    if (found != kMethodNames.end()) return found->first;
+    std::string allowed;
+    for (const std::string& name : method_names())
+        allowed += (allowed.empty() ? "" : ", ") + name;
+    throw InputError("method \"" + text + "\": allowed are " + allowed);
+}
+
+std::vector<std::string> method_names() {
+    std::vector<std::string> names;
+    for (const auto& [method, name] : kMethodNames)
+        names.emplace_back(name);
+    return names;
 }
 
 namespace {

@@ -61,21 +61,7 @@ Parameters parameters_of(const System& system, std::optional<double> D, std::opt
 }
 
 std::string to_string(Stability s) {
-    switch (s) {
-    case Stability::StableNode:
-        return "stable node";
-    case Stability::StableFocus:
-        return "stable focus";
-    case Stability::UnstableNode:
-        return "unstable node";
-    case Stability::UnstableFocus:
-        return "unstable focus";
-    case Stability::Saddle:
-        return "saddle";
-    case Stability::Center:
-        return "center";
-    }
-    return "?";
+    return std::string(std::ranges::find(kStabilityNames, s, &StabilityName::first)->second);
 }
 
 bool is_stable(Stability s) {

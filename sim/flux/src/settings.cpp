@@ -10,7 +10,7 @@ ModelSettings read_model_settings(SceneReader& r) {
     io.sample_interval = r.number("model.sample_interval", io.sample_interval, positive());
     io.rtol = r.number("model.rtol", io.rtol, {1e-14, 0.1, false, false});
     io.atol = r.number("model.atol", io.atol, {1e-16, 0.1, false, false});
-    io.method = method_from_string(r.text("model.method", "auto", {"auto", "explicit", "stiff"}));
+    io.method = method_from_string(r.text("model.method", to_string(io.method), method_names()));
     s.attractor.max_duration =
         r.number("model.max_duration", std::max(s.attractor.max_duration, io.duration), positive());
     if (s.attractor.max_duration < io.duration)
@@ -76,10 +76,10 @@ nlohmann::json to_json(const Attractor& a) {
     if (a.state == Regime::OSC) {
         j["period"] = a.period;
         j["amplitude_ratio"] = a.amplitude_ratio;
-        const char* names[] = {"n1l", "n1r", "n2l", "n2r"};
-        for (int c = 0; c < 4; ++c) {
-            j["min"][names[c]] = a.min[c];
-            j["max"][names[c]] = a.max[c];
+        for (std::size_t c = 0; c < kPopulationNames.size(); ++c) {
+            const std::string name(kPopulationNames[c]);
+            j["min"][name] = a.min[c];
+            j["max"][name] = a.max[c];
         }
     } else {
         j["period"] = nullptr;
@@ -88,7 +88,7 @@ nlohmann::json to_json(const Attractor& a) {
 }
 
 nlohmann::json to_json(const Scan& s) {
-    const char* variable = s.variable == ScanVariable::D ? "D" : "vb";
+    const std::string variable = to_string(s.variable);
     nlohmann::json points = nlohmann::json::array();
     for (const ScanPoint& p : s.points) {
         nlohmann::json limit_cycle = nullptr;

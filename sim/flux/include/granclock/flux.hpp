@@ -11,8 +11,12 @@
 #include <complex>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
+// Each enum below has one table of its names, read both ways (to text and from text):
+// scene keys, command-line values, JSON reports and files all use it.
 namespace granclock::flux {
 
 using State = std::array<double, 2>;                 // (n_{1l}, n_{2l})
@@ -41,6 +45,15 @@ Parameters parameters_of(const System& system, std::optional<double> D = {},
                          std::optional<double> vb = {});
 
 enum class Stability { StableNode, StableFocus, UnstableNode, UnstableFocus, Saddle, Center };
+using StabilityName = std::pair<Stability, std::string_view>;
+inline constexpr std::array<StabilityName, 6> kStabilityNames{{
+    {Stability::StableNode, "stable node"},
+    {Stability::StableFocus, "stable focus"},
+    {Stability::UnstableNode, "unstable node"},
+    {Stability::UnstableFocus, "unstable focus"},
+    {Stability::Saddle, "saddle"},
+    {Stability::Center, "center"},
+}};
 std::string to_string(Stability s);
 bool is_stable(Stability s);
 
@@ -82,8 +95,15 @@ class FluxModel {
 // ---- Integration ------------------------------------------------------------------
 
 enum class Method { Auto, Explicit, Stiff }; // dopri5 / rosenbrock4 (Boost.Odeint)
+using MethodName = std::pair<Method, std::string_view>;
+inline constexpr std::array<MethodName, 3> kMethodNames{{
+    {Method::Auto, "auto"},
+    {Method::Explicit, "explicit"},
+    {Method::Stiff, "stiff"},
+}};
 std::string to_string(Method m);
-Method method_from_string(const std::string& text); // "auto", "explicit", "stiff"
+Method method_from_string(const std::string& text); // InputError for a name not in the table
+std::vector<std::string> method_names();            // the allowed values of scene and flags
 
 struct IntegrationOptions {
     double duration = 20000;
@@ -109,7 +129,16 @@ Trajectory integrate(const FluxModel& model, const State& start, const Integrati
 // ---- Attractors, scans, Hopf point --------------------------------------------------
 
 enum class Regime { HOM, ASC, OSC };
+using RegimeName = std::pair<Regime, std::string_view>;
+inline constexpr std::array<RegimeName, 3> kRegimeNames{{
+    {Regime::HOM, "HOM"},
+    {Regime::ASC, "ASC"},
+    {Regime::OSC, "OSC"},
+}};
 std::string to_string(Regime s);
+
+// The four populations in the order of Attractor::min and max and of the files' columns.
+inline constexpr std::array<std::string_view, 4> kPopulationNames{"n1l", "n1r", "n2l", "n2r"};
 
 struct Attractor {
     Regime state = Regime::HOM;
@@ -142,6 +171,13 @@ Attractor classify_attractor(const FluxModel& model, const Trajectory& t);
 AttractorRun find_attractor(const FluxModel& model, State start, const AttractorOptions& o);
 
 enum class ScanVariable { D, Vb };
+using ScanVariableName = std::pair<ScanVariable, std::string_view>;
+inline constexpr std::array<ScanVariableName, 2> kScanVariableNames{{
+    {ScanVariable::D, "D"},
+    {ScanVariable::Vb, "vb"},
+}};
+std::string to_string(ScanVariable v);
+std::optional<ScanVariable> scan_variable_from_string(const std::string& text);
 
 struct ScanPoint {
     double value = 0; // D or V_b
