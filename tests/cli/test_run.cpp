@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <thread>
 
 using namespace granclock;
@@ -44,8 +45,9 @@ namespace {
 const std::string kLongRun =
     " --quiet --set output.duration=12000 --set output.checkpoint_interval=20";
 
-// Starts `granclock run` in its own process and SIGKILLs it once it has run a while.
-void run_and_kill(const std::string& out) {
+// Starts `granclock run` in its own process and sends it `signal` once it has run for
+// `delay` after its file appeared; returns its exit status.
+int run_and_signal(const std::string& out, int signal, std::chrono::milliseconds delay) {
     const pid_t child = fork();
     REQUIRE(child >= 0);
     if (child == 0) {
@@ -57,12 +59,20 @@ void run_and_kill(const std::string& out) {
     const auto partial = out + ".partial";
     for (int k = 0; k < 1000 && !std::filesystem::exists(partial); ++k)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    std::this_thread::sleep_for(std::chrono::milliseconds(600)); // several checkpoints
-    kill(child, SIGKILL);
+    std::this_thread::sleep_for(delay);
+    kill(child, signal);
     int status = 0;
     waitpid(child, &status, 0);
+    return status;
+}
+
+void run_and_kill(const std::string& out) {
+    const int status = run_and_signal(out, SIGKILL, std::chrono::milliseconds(600));
     REQUIRE(WIFSIGNALED(status)); // killed, not finished
 }
+
+// The same run, bit for bit: counts, the last frame and the final state.
+void require_same_run(const std::string& a_path, const std::string& b_path);
 
 void require_same_counts(const std::vector<Counts>& a, const std::vector<Counts>& b) {
     REQUIRE(a.size() == b.size());
@@ -109,7 +119,13 @@ TEST_CASE("a killed run resumed from its file ends as the uninterrupted run", "[
     REQUIRE(std::filesystem::exists(killed));
 
     INFO("killed at t = " << stopped);
-    const RunReader a(whole), b(killed);
+    require_same_run(whole, killed);
+}
+
+namespace {
+
+void require_same_run(const std::string& a_path, const std::string& b_path) {
+    const RunReader a(a_path), b(b_path);
     require_same_counts(a.counts(), b.counts());
     REQUIRE(a.frame_count() == b.frame_count());
     const FrameData last_a = a.frame(a.frame_count() - 1), last_b = b.frame(b.frame_count() - 1);
@@ -118,4 +134,54 @@ TEST_CASE("a killed run resumed from its file ends as the uninterrupted run", "[
     CHECK(last_a.positions == last_b.positions); // bit for bit
     CHECK(a.checkpoint().position == b.checkpoint().position);
     CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+}
+
+} // namespace
+
+TEST_CASE("SIGINT and SIGTERM at any moment, then --resume, give the uninterrupted run", "[cli]") {
+    const std::string whole = in_scratch("whole-signals.h5");
+    REQUIRE(
+        run_granclock("run '" + ci_scene() + "'" + kLongRun + " --out '" + whole + "'").exit_code ==
+        0);
+    std::mt19937 pick(2026); // a dozen moments, the same in every test run
+    for (int k = 0; k < 12; ++k) {
+        const int signal = k % 2 ? SIGTERM : SIGINT;
+        const auto delay = std::chrono::milliseconds(20 + pick() % 700);
+        const std::string stopped = in_scratch("stopped-" + std::to_string(k) + ".h5");
+        INFO((signal == SIGINT ? "SIGINT" : "SIGTERM") << " after " << delay.count() << " ms");
+        const int status = run_and_signal(stopped, signal, delay);
+        // Stopped cleanly at the next boundary (exit 1, state saved), or already done.
+        REQUIRE(WIFEXITED(status));
+        if (WEXITSTATUS(status) == 1) {
+            REQUIRE_FALSE(std::filesystem::exists(stopped));
+            const Result resumed = run_granclock("run --quiet --resume '" + stopped + "'");
+            INFO(resumed.err);
+            REQUIRE(resumed.exit_code == 0);
+        } else {
+            REQUIRE(WEXITSTATUS(status) == 0);
+        }
+        require_same_run(whole, stopped);
+    }
+}
+
+TEST_CASE("output intervals do not change the trajectory", "[cli]") {
+    const std::string reference = in_scratch("intervals-reference.h5");
+    REQUIRE(run_granclock("run --quiet '" + ci_scene() + "' --out '" + reference + "'").exit_code ==
+            0);
+    const RunReader a(reference);
+    for (const std::string sets :
+         {"--set output.count_interval=0.3 --set output.energy_interval=0",
+          "--set output.frame_interval=1.7 --set output.checkpoint_interval=7",
+          "--set output.count_interval=13 --set output.energy_interval=0.1 "
+          "--set output.frame_interval=0 --set output.checkpoint_interval=0"}) {
+        INFO(sets);
+        const std::string other = in_scratch("intervals-other.h5");
+        REQUIRE(run_granclock("run --quiet '" + ci_scene() + "' " + sets + " --out '" + other + "'")
+                    .exit_code == 0);
+        const RunReader b(other);
+        CHECK(a.checkpoint().time == b.checkpoint().time);
+        CHECK(a.checkpoint().position == b.checkpoint().position); // bit for bit
+        CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+        CHECK(a.checkpoint().stats.total() == b.checkpoint().stats.total());
+    }
 }

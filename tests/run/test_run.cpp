@@ -1,0 +1,98 @@
+// Whole runs into run files through granclock_run: the trajectory does not depend on
+// what is written, and a run stopped on request continues bit for bit.
+#include "granclock/run.hpp"
+#include "granclock/scene.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <unistd.h>
+
+using namespace granclock;
+
+namespace {
+
+struct Scratch {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                ("granclock-run-tests-" + std::to_string(getpid()));
+    Scratch() { std::filesystem::create_directories(dir); }
+    ~Scratch() { std::filesystem::remove_all(dir); }
+    std::string file(const std::string& name) const { return (dir / name).string(); }
+};
+
+RunHeader header_for(const std::vector<std::string>& sets) {
+    std::vector<std::string> all{"small.count=60", "large.count=6", "output.duration=230",
+                                 "engine.rebase_interval=20"};
+    all.insert(all.end(), sets.begin(), sets.end());
+    SceneReader reader(default_scene_text(), "<embedded>", all);
+    RunHeader header;
+    header.scene = read_scene(reader);
+    reader.finish();
+    header.scene_text = reader.resolved_text();
+    header.scene_source = reader.source();
+    header.program_version = "test";
+    return header;
+}
+
+RunOutcome run_to_end(Run& run) {
+    return run.execute([] { return false; }, {});
+}
+
+} // namespace
+
+TEST_CASE("a run's final state does not depend on its output intervals", "[run]") {
+    const Scratch scratch;
+    Run plain = Run::create(header_for({}), scratch.file("plain.h5"));
+    const RunOutcome a = run_to_end(plain);
+    REQUIRE(a.kind == RunOutcome::Kind::Finished);
+    // The end, 230, is not on the grid of 20: the final checkpoint is at 240.
+    CHECK(a.checkpoint_time == 240);
+    const EngineState reference = RunReader(scratch.file("plain.h5")).checkpoint();
+    for (const auto& sets : std::vector<std::vector<std::string>>{
+             {"output.count_interval=0.7", "output.frame_interval=3.3"},
+             {"output.energy_interval=0.05", "output.checkpoint_interval=13"},
+             {"output.count_interval=0", "output.checkpoint_interval=1"}}) {
+        INFO(sets.front() << " " << sets.back());
+        Run other = Run::create(header_for(sets), scratch.file("other.h5"));
+        REQUIRE(run_to_end(other).kind == RunOutcome::Kind::Finished);
+        const EngineState state = RunReader(scratch.file("other.h5")).checkpoint();
+        CHECK(state.time == reference.time);
+        CHECK(state.position == reference.position);
+        CHECK(state.velocity == reference.velocity);
+        CHECK(state.stats.total() == reference.stats.total());
+    }
+}
+
+TEST_CASE("a run stopped on request resumes to the uninterrupted run, bit for bit", "[run]") {
+    const Scratch scratch;
+    const std::vector<std::string> outputs{"output.frame_interval=5",
+                                           "output.checkpoint_interval=1000"};
+    Run whole = Run::create(header_for(outputs), scratch.file("whole.h5"));
+    REQUIRE(run_to_end(whole).kind == RunOutcome::Kind::Finished);
+
+    Run stopped = Run::create(header_for(outputs), scratch.file("stopped.h5"));
+    const RunOutcome first = stopped.execute([&] { return stopped.simulator().time() > 45; },
+                                             {}); // asked between boundaries
+    REQUIRE(first.kind == RunOutcome::Kind::Stopped);
+    CHECK(first.time == 60); // the next boundary of the grid of 20
+    CHECK(first.checkpoint_time == 60);
+    CHECK_FALSE(std::filesystem::exists(scratch.file("stopped.h5")));
+
+    Run resumed = Run::resume(scratch.file("stopped.h5"));
+    CHECK(resumed.resumed());
+    REQUIRE(run_to_end(resumed).kind == RunOutcome::Kind::Finished);
+    const RunReader a(scratch.file("whole.h5")), b(scratch.file("stopped.h5"));
+    REQUIRE(a.counts().size() == b.counts().size());
+    for (std::size_t k = 0; k < a.counts().size(); ++k) {
+        REQUIRE(a.counts()[k].time == b.counts()[k].time);
+        REQUIRE(a.counts()[k].left == b.counts()[k].left);
+    }
+    REQUIRE(a.frame_count() == b.frame_count());
+    CHECK(a.frame(a.frame_count() - 1).positions == b.frame(b.frame_count() - 1).positions);
+    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+}
+
+TEST_CASE("a run file without a checkpoint cannot be resumed", "[run]") {
+    const Scratch scratch;
+    CHECK_THROWS_AS(Run::resume(scratch.file("missing.h5")), InputError);
+}

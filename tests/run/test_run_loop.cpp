@@ -1,0 +1,110 @@
+// The run loop against a trajectory of known behaviour: samplers see their own times,
+// in order, and a stop request ends the loop at the trajectory's stop point.
+#include "granclock/run_loop.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace granclock;
+
+namespace {
+
+// A clock with stop points every `grid` time units; it records where it was sent.
+class GridClock final : public Trajectory {
+  public:
+    explicit GridClock(double grid) : grid_(grid) {}
+    double time() const override { return t_; }
+    const System& system() const override { return system_; }
+    const std::vector<std::uint8_t>& species() const override { return species_; }
+    void positions(std::vector<float>& xyz) const override { xyz.clear(); }
+    std::vector<float> speeds() const override { return {}; }
+    double floor_height() const override { return 0; }
+    void advance_to(double t) override {
+        REQUIRE(t >= t_); // never backwards
+        t_ = t;
+        visited.push_back(t);
+    }
+    double stop_point() const override { return std::ceil(t_ / grid_) * grid_; }
+    std::vector<double> visited;
+
+  private:
+    double grid_, t_ = 0;
+    System system_;
+    std::vector<std::uint8_t> species_;
+};
+
+// Records the times it was captured at, tagged with its name, into a shared list.
+class Recorder final : public Sampler {
+  public:
+    Recorder(char name, Schedule schedule, std::vector<std::pair<char, double>>& seen)
+        : name_(name), schedule_(schedule), seen_(seen) {}
+    double next_time() const override { return schedule_.next(); }
+    void capture(const Trajectory& t, RunLog&) override {
+        seen_.emplace_back(name_, t.time());
+        schedule_.advance();
+    }
+
+  private:
+    char name_;
+    Schedule schedule_;
+    std::vector<std::pair<char, double>>& seen_;
+};
+
+} // namespace
+
+TEST_CASE("a schedule starts at its start or just after it", "[run]") {
+    Schedule from_zero(2.5, 0, true);
+    CHECK(from_zero.next() == 0);
+    from_zero.advance();
+    CHECK(from_zero.next() == 2.5);
+    CHECK(Schedule(2.5, 10, false).next() == 12.5); // a resumed run wrote t = 10 before
+    CHECK(Schedule(2.5, 11, false).next() == 12.5);
+    CHECK(Schedule(2.5, 11, true).next() == 12.5);
+    CHECK(Schedule(0, 0, true).next() == kNoSample); // not asked for
+}
+
+TEST_CASE("samplers are captured at their own times, in the order given", "[run]") {
+    GridClock clock(50);
+    std::vector<std::pair<char, double>> seen;
+    Recorder a('a', Schedule(10, 0, true), seen), b('b', Schedule(25, 0, true), seen);
+    Sampler* const samplers[] = {&a, &b};
+    RunLog log;
+    LoopOptions options;
+    options.end = 50;
+    CHECK(run_loop(clock, samplers, log, options) == LoopEnd::Finished);
+    const std::vector<std::pair<char, double>> expected{{'a', 0},  {'b', 0},  {'a', 10},
+                                                        {'a', 20}, {'b', 25}, {'a', 30},
+                                                        {'a', 40}, {'a', 50}, {'b', 50}};
+    CHECK(seen == expected);
+    CHECK(clock.time() == 50);
+}
+
+TEST_CASE("a stop request runs on to the stop point, sampling on the way", "[run]") {
+    GridClock clock(50);
+    std::vector<std::pair<char, double>> seen;
+    Recorder a('a', Schedule(10, 0, true), seen);
+    Sampler* const samplers[] = {&a};
+    RunLog log;
+    LoopOptions options;
+    options.end = 1000;
+    options.stop_requested = [&] { return clock.time() >= 60; }; // asked at t = 60
+    CHECK(run_loop(clock, samplers, log, options) == LoopEnd::Stopped);
+    CHECK(clock.time() == 100); // the next stop point
+    REQUIRE_FALSE(seen.empty());
+    CHECK(seen.back() == std::pair<char, double>{'a', 100});
+    CHECK(seen.size() == 11); // 0, 10, ..., 100: none skipped
+}
+
+TEST_CASE("a stop request after the last stop point before the end finishes the run", "[run]") {
+    GridClock clock(50);
+    std::vector<std::pair<char, double>> seen;
+    Recorder a('a', Schedule(10, 0, true), seen);
+    Sampler* const samplers[] = {&a};
+    RunLog log;
+    LoopOptions options;
+    options.end = 80;
+    options.stop_requested = [&] { return clock.time() >= 60; }; // the stop point 100 > end
+    CHECK(run_loop(clock, samplers, log, options) == LoopEnd::Finished);
+    CHECK(clock.time() == 80);
+}
