@@ -53,7 +53,6 @@ contact_duration = 2e-4
 kind = "saw-tooth"
 vb = 0.6
 amplitude = 0.3
-temperature = 2.0
 
 [initial]
 small_left_fraction = 0.7

@@ -1,5 +1,6 @@
 #include "run_layout.hpp"
 
+#include "granclock/drives.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/scene_reader.hpp"
 
@@ -12,18 +13,6 @@ namespace {
 // Event counts are stored under the engine's names for the event types.
 std::string event_name(int type) {
     return std::string(event_type_name(EventType(type)));
-}
-
-const char* drive_kind_name(DriveKind kind) {
-    switch (kind) {
-    case DriveKind::SawTooth:
-        return "saw-tooth";
-    case DriveKind::Thermal:
-        return "thermal";
-    case DriveKind::ZeroAmplitude:
-        break;
-    }
-    return "zero-amplitude";
 }
 
 // Every resolved parameter under its scene key, so that the file alone describes the run.
@@ -45,10 +34,6 @@ void write_parameters(const h5::Group& group, const Scene& scene) {
         {"collisions.particle_restitution", system.restitution.particle},
         {"collisions.wall_restitution", system.restitution.wall},
         {"collisions.contact_duration", system.restitution.contact_duration},
-        {"drive.vb", system.drive.vb},
-        {"drive.amplitude", system.drive.amplitude},
-        {"drive.temperature", system.drive.temperature},
-        {"drive.floor_speed", system.drive.floor_speed()},
         {"gravity", system.gravity},
         {"initial.small_left_fraction", scene.initial.left_fraction[kSmall]},
         {"initial.large_left_fraction", scene.initial.left_fraction[kLarge]},
@@ -67,7 +52,14 @@ void write_parameters(const h5::Group& group, const Scene& scene) {
     group.set_number<std::int64_t>("small.count", system.species[kSmall].count);
     group.set_number<std::int64_t>("large.count", system.species[kLarge].count);
     group.set_number<std::uint64_t>("initial.seed", scene.initial.seed);
-    group.set_text("drive.kind", drive_kind_name(system.drive.kind));
+    // The drive's own keys only: another drive's would be values nobody used.
+    const DriveInfo& drive = drive_info(system.drive.kind);
+    group.set_text("drive.kind", std::string(drive.name));
+    for (const DriveParameter& p : drive.parameters) {
+        group.set_number(std::string(p.key), system.drive.*p.field);
+        if (p.field == &Drive::vb)
+            group.set_number("drive.floor_speed", system.drive.floor_speed());
+    }
     group.set_text("output.file", scene.outputs.file);
 }
 
