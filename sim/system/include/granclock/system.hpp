@@ -1,4 +1,4 @@
-// The physical system as every part of granclock sees it (SPEC.md: units r1, m1,
+// The physical system as every part of granclock sees it (docs/physics.md: units r1, m1,
 // sqrt(r1/g)). Plain data only: the scene reader fills it, the simulator, the flux
 // model and the renderer read it.
 #pragma once
