@@ -22,7 +22,8 @@ namespace granclock::flux {
 using State = std::array<double, 2>;                 // (n_{1l}, n_{2l})
 using Matrix = std::array<std::array<double, 2>, 2>; // row i: d(dn_il/dt)/dn_jl
 
-// What the model needs from a System, with D fixed (docs/physics.md: D = 16 pi g h (1-e^2)^2 / v_b^2).
+// What the model needs from a System, with D fixed
+// (docs/physics.md: D = 16 pi g h (1-e^2)^2 / v_b^2).
 struct Parameters {
     double omega = 2500;      // floor area of one compartment
     double hole_width = 30;   // W
