@@ -30,8 +30,9 @@ std::optional<Vec3> point_key(SceneReader& reader, const std::string& key) {
 }
 
 Camera read_camera(SceneReader& reader) {
-    const std::string preset = reader.text("camera.preset", "oblique", {"oblique", "front"});
-    Camera camera = preset == "front" ? front_camera() : oblique_camera();
+    const std::string preset = reader.text(
+        "camera.preset", std::string(kCameraPresets.front().first), camera_preset_names());
+    Camera camera = std::ranges::find(kCameraPresets, preset, &CameraPreset::first)->second();
     camera.azimuth_degrees =
         reader.number("camera.azimuth", camera.azimuth_degrees, {-360.0, 360.0});
     camera.elevation_degrees =
@@ -61,8 +62,9 @@ Colours read_colours(SceneReader& reader) {
     c.wall = colour_key(reader, "colours.wall", c.wall);
     c.floor = colour_key(reader, "colours.floor", c.floor);
     c.wall_opacity = reader.number("colours.wall_opacity", c.wall_opacity, unit_interval());
-    const std::string by = reader.text("colours.by", "species", {"species", "speed", "height"});
-    c.by = by == "speed" ? ColourBy::Speed : by == "height" ? ColourBy::Height : ColourBy::Species;
+    const auto fallback = std::ranges::find(kColourByNames, c.by, &ColourByName::first)->second;
+    const std::string by = reader.text("colours.by", std::string(fallback), colour_by_names());
+    c.by = std::ranges::find(kColourByNames, by, &ColourByName::second)->first;
     const auto range = reader.numbers("colours.range");
     if (!range.empty()) {
         if (range.size() != 2 || !(range[0] < range[1]))
@@ -73,6 +75,20 @@ Colours read_colours(SceneReader& reader) {
 }
 
 } // namespace
+
+std::vector<std::string> camera_preset_names() {
+    std::vector<std::string> names;
+    for (const auto& [name, camera] : kCameraPresets)
+        names.emplace_back(name);
+    return names;
+}
+
+std::vector<std::string> colour_by_names() {
+    std::vector<std::string> names;
+    for (const auto& [by, name] : kColourByNames)
+        names.emplace_back(name);
+    return names;
+}
 
 RenderOptions read_render_options(SceneReader& reader) {
     RenderOptions options;

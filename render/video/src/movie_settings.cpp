@@ -1,6 +1,7 @@
 #include "granclock/scene_reader.hpp"
 #include "granclock/video.hpp"
 
+#include "codecs.hpp"
 #include "ffmpeg.hpp"
 
 #include <algorithm>
@@ -8,18 +9,6 @@
 #include <filesystem>
 
 namespace granclock {
-namespace {
-
-struct CodecInfo {
-    std::string name;
-    std::vector<std::string> containers; // extensions
-    bool subsampled;                     // yuv420p: even width and height
-    int crf_max;                         // 0: no CRF (lossless)
-    int crf_default;
-    std::vector<std::string> presets; // named presets, or empty with a numeric range
-    int preset_min, preset_max;
-    std::string preset_default;
-};
 
 const std::vector<CodecInfo>& codec_table() {
     static const std::vector<CodecInfo> table{
@@ -32,10 +21,24 @@ const std::vector<CodecInfo>& codec_table() {
           "veryslow", "placebo"},
          0,
          0,
-         "veryfast"},
-        {"libsvtav1", {".webm", ".mkv", ".mp4"}, true, 63, 35, {}, 0, 13, "10"},
-        {"libvpx-vp9", {".webm", ".mkv"}, true, 63, 32, {}, 0, 8, "6"},
-        {"ffv1", {".mkv"}, false, 0, 0, {}, 0, -1, ""},
+         "veryfast",
+         "preset",
+         {}},
+        {"libsvtav1", {".webm", ".mkv", ".mp4"}, true, 63, 35, {}, 0, 13, "10", "preset", {}},
+        // Constant quality needs the bit rate off; row-mt spreads a frame over threads.
+        {"libvpx-vp9",
+         {".webm", ".mkv"},
+         true,
+         63,
+         32,
+         {},
+         0,
+         8,
+         "6",
+         "cpu-used",
+         {{"b", "0"}, {"row-mt", "1"}}},
+        // FFV1 version 3 has slices, so that it runs on several threads.
+        {"ffv1", {".mkv"}, false, 0, 0, {}, 0, -1, "", "", {{"level", "3"}, {"slicecrc", "1"}}},
     };
     return table;
 }
@@ -45,6 +48,8 @@ const CodecInfo* find_codec(const std::string& name) {
         if (info.name == name) return &info;
     return nullptr;
 }
+
+namespace {
 
 std::string joined(const std::vector<std::string>& words) {
     std::string text;

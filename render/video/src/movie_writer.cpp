@@ -2,6 +2,7 @@
 #include "granclock/errors.hpp"
 #include "granclock/video.hpp"
 
+#include "codecs.hpp"
 #include "ffmpeg.hpp"
 
 extern "C" {
@@ -28,32 +29,26 @@ namespace {
 // What the stream stores: yuv420p for the lossy codecs (what browsers play), an RGB
 // layout FFV1 keeps bit for bit otherwise.
 AVPixelFormat stream_pixel_format(const std::string& codec) {
-    return codec == "ffv1" ? AV_PIX_FMT_BGR0 : AV_PIX_FMT_YUV420P;
+    return find_codec(codec)->subsampled ? AV_PIX_FMT_YUV420P : AV_PIX_FMT_BGR0;
 }
 
-void set_option(AVCodecContext* context, const char* name, const std::string& value) {
-    ffmpeg::check(av_opt_set(context->priv_data, name, value.c_str(), 0),
-                  std::string("encoder option ") + name + "=" + value);
+// Searching the children too, so that generic options ("b", "level") and the encoder's
+// own ones are set the same way.
+void set_option(AVCodecContext* context, const std::string& name, const std::string& value) {
+    ffmpeg::check(av_opt_set(context, name.c_str(), value.c_str(), AV_OPT_SEARCH_CHILDREN),
+                  "encoder option " + name + "=" + value);
 }
 
+// The settings are checked already, so the codec is in the table.
 void set_codec_options(AVCodecContext* context, const EncoderSettings& s) {
-    const int crf = s.crf >= 0 ? s.crf : default_crf(s.codec);
-    const std::string preset = s.preset.empty() ? default_preset(s.codec) : s.preset;
-    if (s.codec == "libx264") {
-        set_option(context, "preset", preset);
-        set_option(context, "crf", std::to_string(crf));
-    } else if (s.codec == "libsvtav1") {
-        set_option(context, "preset", preset);
-        set_option(context, "crf", std::to_string(crf));
-    } else if (s.codec == "libvpx-vp9") {
-        context->bit_rate = 0; // constant quality
-        set_option(context, "crf", std::to_string(crf));
-        set_option(context, "cpu-used", preset);
-        set_option(context, "row-mt", "1");
-    } else if (s.codec == "ffv1") {
-        context->level = 3; // FFV1 version 3: slices, so that it runs on several threads
-        set_option(context, "slicecrc", "1");
-    }
+    const CodecInfo& codec = *find_codec(s.codec);
+    for (const auto& [name, value] : codec.fixed_options)
+        set_option(context, name, value);
+    if (codec.crf_max > 0)
+        set_option(context, "crf", std::to_string(s.crf >= 0 ? s.crf : codec.crf_default));
+    if (!codec.preset_option.empty())
+        set_option(context, codec.preset_option,
+                   s.preset.empty() ? codec.preset_default : s.preset);
 }
 
 } // namespace

@@ -5,6 +5,8 @@
 #include "granclock/system.hpp"
 
 #include <array>
+#include <string_view>
+#include <utility>
 
 namespace granclock::render {
 
@@ -29,6 +31,12 @@ struct Camera {
 // oblique (the default: the hole in the divider visible).
 Camera front_camera();
 Camera oblique_camera();
+// The presets by name (scene key camera.preset, `render --camera`); the first is the default.
+using CameraPreset = std::pair<std::string_view, Camera (*)()>;
+inline constexpr std::array<CameraPreset, 2> kCameraPresets{{
+    {"oblique", oblique_camera},
+    {"front", front_camera},
+}};
 
 // The matrices of a camera for one picture size, column-major as OpenGL takes them.
 struct View {

@@ -12,6 +12,8 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace granclock::render {
@@ -28,6 +30,13 @@ Rgb parse_colour(const std::string& text);
 Rgb colour_map(double t);
 
 enum class ColourBy { Species, Speed, Height };
+// The names of the scene key colours.by and of `render --colour-by`, read both ways.
+using ColourByName = std::pair<ColourBy, std::string_view>;
+inline constexpr std::array<ColourByName, 3> kColourByNames{{
+    {ColourBy::Species, "species"},
+    {ColourBy::Speed, "speed"},
+    {ColourBy::Height, "height"},
+}};
 
 struct Colours {
     Rgb background{0.94f, 0.95f, 0.97f};

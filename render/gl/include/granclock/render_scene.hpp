@@ -15,6 +15,10 @@ namespace granclock::render {
 //            by ("species" | "speed" | "height"), range = [low, high].
 // [stills]: width, height, samples (the size of stills; also the defaults of `render`).
 RenderOptions read_render_options(SceneReader& reader);
+// The values camera.preset and colours.by take (kCameraPresets, kColourByNames), for the
+// command line's checks.
+std::vector<std::string> camera_preset_names();
+std::vector<std::string> colour_by_names();
 
 // Stills a scene asks `granclock run` for: [stills] times = [t1, t2, ...] (simulated
 // times, sorted, each >= 0; empty: none) and folder (default "media").
@@ -27,7 +31,7 @@ struct Stills {
 };
 Stills read_stills(SceneReader& reader);
 
-// Draws one frame and writes it as PNG (to a temporary name, renamed when complete).
+// Draws one frame and writes it as PNG (to its partial name, renamed when complete).
 void write_still(Renderer& renderer, const FrameView& frame, const RenderOptions& options,
                  const std::string& path);
 // The same with a renderer of its own (an OSMesa context per call: fine for a few stills).
