@@ -80,31 +80,38 @@ TEST_CASE("samplers are captured at their own times, in the order given", "[run]
     CHECK(clock.time() == 50);
 }
 
-TEST_CASE("a stop request runs on to the stop point, sampling on the way", "[run]") {
-    GridClock clock(50);
+namespace {
+
+// One sampler every 10 time units on a clock with stop points every 50, asked to stop
+// once it has reached t = 60; returns how the loop ended.
+struct StopAt60 {
+    GridClock clock{50};
     std::vector<std::pair<char, double>> seen;
-    Recorder a('a', Schedule(10, 0, true), seen);
-    Sampler* const samplers[] = {&a};
-    RunLog log;
-    LoopOptions options;
-    options.end = 1000;
-    options.stop_requested = [&] { return clock.time() >= 60; }; // asked at t = 60
-    CHECK(run_loop(clock, samplers, log, options) == LoopEnd::Stopped);
-    CHECK(clock.time() == 100); // the next stop point
-    REQUIRE_FALSE(seen.empty());
-    CHECK(seen.back() == std::pair<char, double>{'a', 100});
-    CHECK(seen.size() == 11); // 0, 10, ..., 100: none skipped
+
+    LoopEnd run(double end) {
+        Recorder a('a', Schedule(10, 0, true), seen);
+        Sampler* const samplers[] = {&a};
+        RunLog log;
+        LoopOptions options;
+        options.end = end;
+        options.stop_requested = [&] { return clock.time() >= 60; };
+        return run_loop(clock, samplers, log, options);
+    }
+};
+
+} // namespace
+
+TEST_CASE("a stop request runs on to the stop point, sampling on the way", "[run]") {
+    StopAt60 loop;
+    CHECK(loop.run(1000) == LoopEnd::Stopped);
+    CHECK(loop.clock.time() == 100); // the next stop point
+    REQUIRE_FALSE(loop.seen.empty());
+    CHECK(loop.seen.back() == std::pair<char, double>{'a', 100});
+    CHECK(loop.seen.size() == 11); // 0, 10, ..., 100: none skipped
 }
 
 TEST_CASE("a stop request after the last stop point before the end finishes the run", "[run]") {
-    GridClock clock(50);
-    std::vector<std::pair<char, double>> seen;
-    Recorder a('a', Schedule(10, 0, true), seen);
-    Sampler* const samplers[] = {&a};
-    RunLog log;
-    LoopOptions options;
-    options.end = 80;
-    options.stop_requested = [&] { return clock.time() >= 60; }; // the stop point 100 > end
-    CHECK(run_loop(clock, samplers, log, options) == LoopEnd::Finished);
-    CHECK(clock.time() == 80);
+    StopAt60 loop;
+    CHECK(loop.run(80) == LoopEnd::Finished); // the stop point 100 lies beyond the end
+    CHECK(loop.clock.time() == 80);
 }

@@ -35,6 +35,16 @@ inline double moving_floor_bounce(Vec3& v, double e, double u) {
     return e;
 }
 
+// For the rows of the drive table: a drive with no check beyond its own keys, and the
+// factory of a FloorDrive class constructed from the System.
+inline std::pair<std::string, std::string> no_system_check(const System&) {
+    return {};
+}
+template <class Floor>
+std::unique_ptr<FloorDrive> make_floor(const System& system) {
+    return std::make_unique<Floor>(system);
+}
+
 // Each drive's row, defined in its own file under drives/.
 extern const DriveInfo kZeroAmplitudeDrive;
 extern const DriveInfo kSawToothDrive;

@@ -68,9 +68,7 @@ const DriveInfo kSawToothDrive{
     "floor rises at v_b from 0 to the amplitude A, then drops back at once",
     kParameters,
     check_stroke,
-    [](const System& s) -> std::unique_ptr<FloorDrive> {
-        return std::make_unique<SawToothFloor>(s);
-    },
+    make_floor<SawToothFloor>,
 };
 
 } // namespace granclock::detail

@@ -35,10 +35,8 @@ const DriveInfo kThermalDrive{
     "thermal",
     "floor at z = 0 re-emits each sphere from a wall Maxwellian at temperature T",
     kParameters,
-    [](const System&) { return std::pair<std::string, std::string>{}; },
-    [](const System& s) -> std::unique_ptr<FloorDrive> {
-        return std::make_unique<ThermalFloor>(s);
-    },
+    no_system_check,
+    make_floor<ThermalFloor>,
 };
 
 } // namespace granclock::detail

@@ -27,10 +27,8 @@ const DriveInfo kZeroAmplitudeDrive{
     "zero-amplitude",
     "floor fixed at z = 0; every hit gives the kick of a floor rising at v_b",
     kParameters,
-    [](const System&) { return std::pair<std::string, std::string>{}; },
-    [](const System& s) -> std::unique_ptr<FloorDrive> {
-        return std::make_unique<ZeroAmplitudeFloor>(s);
-    },
+    no_system_check,
+    make_floor<ZeroAmplitudeFloor>,
 };
 
 } // namespace granclock::detail
