@@ -122,7 +122,7 @@ class PlotCanvas {
 
 // Files for papers: the format follows the extension (.pdf, .svg: vector; .png: 300 dpi).
 // width_pt and height_pt give the page in points (1/72 inch); fonts are 9 pt.
-// Written to a temporary name and renamed when complete; InputError for another extension.
+// Written to PATH.partial and renamed when complete; InputError for another extension.
 struct FigureSize {
     double width_pt = 360;  // 5 inches
     double height_pt = 252; // 3.5 inches

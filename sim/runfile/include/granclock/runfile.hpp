@@ -35,6 +35,7 @@ class RunWriter {
     static RunWriter create(const std::string& path, const RunHeader& header);
     // Reopens a finished (`path`) or killed (`path + ".partial"`) run to continue it from
     // its last checkpoint: series samples later than the checkpoint's time are dropped.
+    // A file of a newer format version, minor or major, is refused.
     static RunWriter resume(const std::string& path);
     RunWriter(RunWriter&&) noexcept;
     RunWriter& operator=(RunWriter&&) noexcept;
@@ -61,7 +62,8 @@ class RunWriter {
 class RunReader {
   public:
     // Opens `path` (or, if only that exists, `path + ".partial"`). Throws InputError
-    // naming the file when it is missing or not a granclock run.
+    // naming the file when it is missing, not a granclock run or of a newer major format
+    // version (docs/runfile.md, Versions).
     explicit RunReader(const std::string& path);
     RunReader(RunReader&&) noexcept;
     RunReader& operator=(RunReader&&) noexcept;
