@@ -144,6 +144,7 @@ TEST_CASE("SIGINT and SIGTERM at any moment, then --resume, give the uninterrupt
         run_granclock("run '" + ci_scene() + "'" + kLongRun + " --out '" + whole + "'").exit_code ==
         0);
     std::mt19937 pick(2026); // a dozen moments, the same in every test run
+    int stops = 0;
     for (int k = 0; k < 12; ++k) {
         const int signal = k % 2 ? SIGTERM : SIGINT;
         const auto delay = std::chrono::milliseconds(20 + pick() % 700);
@@ -153,6 +154,7 @@ TEST_CASE("SIGINT and SIGTERM at any moment, then --resume, give the uninterrupt
         // Stopped cleanly at the next boundary (exit 1, state saved), or already done.
         REQUIRE(WIFEXITED(status));
         if (WEXITSTATUS(status) == 1) {
+            ++stops;
             REQUIRE_FALSE(std::filesystem::exists(stopped));
             const Result resumed = run_granclock("run --quiet --resume '" + stopped + "'");
             INFO(resumed.err);
@@ -162,6 +164,8 @@ TEST_CASE("SIGINT and SIGTERM at any moment, then --resume, give the uninterrupt
         }
         require_same_run(whole, stopped);
     }
+    // The run takes about a second; the signals come within 0.72 s of its start.
+    CHECK(stops >= 8);
 }
 
 TEST_CASE("output intervals do not change the trajectory", "[cli]") {
