@@ -59,9 +59,9 @@ void add_draw_options(CLI::App* sub, DrawArgs& args) {
     sub->add_option("--size", args.size, "picture size WIDTHxHEIGHT (default: [stills] keys)");
     sub->add_option("--samples", args.samples, "anti-aliasing samples per pixel: 1, 2 or 4");
     sub->add_option("--camera", args.camera, "camera preset")
-        ->check(CLI::IsMember({"oblique", "front"}));
+        ->check(CLI::IsMember(render::camera_preset_names()));
     sub->add_option("--colour-by", args.colour_by, "sphere colours")
-        ->check(CLI::IsMember({"species", "speed", "height"}));
+        ->check(CLI::IsMember(render::colour_by_names()));
     sub->add_option("--set", args.sets, "override a scene key, e.g. colours.small=\"#202020\"");
 }
 

@@ -1,3 +1,3 @@
 add_executable(runfile_bench runfile_bench.cpp)
-target_link_libraries(runfile_bench PRIVATE granclock_runfile)
+target_link_libraries(runfile_bench PRIVATE granclock_runfile granclock_files)
 granclock_warnings(runfile_bench)

@@ -1,5 +1,6 @@
 // Costs of writing a run file: buffered count samples, frames and checkpoints of the
 // default scene (N = 400). Prints "name: value" lines.
+#include "granclock/atomic_file.hpp"
 #include "granclock/runfile.hpp"
 
 #include <chrono>
@@ -83,13 +84,13 @@ int main() {
     for (int i = 0; i < kFrames; ++i)
         frames.push_back(random_frame(i, rng, particles));
     writer.write_checkpoint(random_state(0, rng, header));
-    const auto size_before_frames = std::filesystem::file_size(path + ".partial");
+    const auto size_before_frames = std::filesystem::file_size(partial_path(path));
     start = Clock::now();
     for (const FrameData& frame : frames)
         writer.append_frame(frame);
     std::printf("append_frame_us_per_frame_n400: %.1f\n", 1e6 * seconds_since(start) / kFrames);
     writer.write_checkpoint(random_state(0, rng, header)); // flushes, so the size is true
-    const auto size_after_frames = std::filesystem::file_size(path + ".partial");
+    const auto size_after_frames = std::filesystem::file_size(partial_path(path));
     std::printf("frame_bytes_on_disk_n400: %.0f\n",
                 double(size_after_frames - size_before_frames) / kFrames);
     std::printf("frame_bytes_raw_n400: %zu\n", particles * 3 * sizeof(float));
