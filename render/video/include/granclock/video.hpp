@@ -95,8 +95,8 @@ class FrameConverter {
 };
 
 // Encodes RGBA images, one per frame, into `path` (written as path + ".partial" and
-// renamed by finish(); missing parent folders are made). The destructor finishes too, so that every way out of a scope,
-// an exception included, leaves a playable file of the frames written so far.
+// renamed by finish(); missing parent folders are made). The destructor finishes too, so that every
+// way out of a scope, an exception included, leaves a playable file of the frames written so far.
 class MovieWriter {
   public:
     // InputError for settings check_encoder_settings refuses (unknown codec, a codec
