@@ -601,6 +601,8 @@ void Simulator::advance_to(double t) {
 
 void Simulator::advance_events(std::uint64_t count) {
     for (std::uint64_t k = 0; k < count; ++k) {
+        if (impl_->calendar.earliest_time() == kNever)
+            throw RunError("advance_events: no event ahead (every sphere at rest)");
         while (impl_->calendar.earliest_time() > impl_->options.rebase_interval)
             impl_->rebase();
         impl_->process_next();
