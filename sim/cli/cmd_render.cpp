@@ -13,11 +13,9 @@
 #include "granclock/samplers.hpp"
 #include "granclock/trajectories.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <memory>
-#include <optional>
+#include <tuple>
 
 #include <unistd.h>
 

@@ -22,14 +22,12 @@ struct DriveParameter {
     std::string_view key; // full scene key, e.g. "drive.amplitude"
     double Drive::*field;
     double fallback;
-    bool zero_allowed;        // else the value must be > 0
-    std::string_view meaning; // one line for the docs and for errors
+    bool zero_allowed; // else the value must be > 0
 };
 
 struct DriveInfo {
     DriveKind kind;
     std::string_view name; // drive.kind in scenes and run files
-    std::string_view summary;
     std::span<const DriveParameter> parameters;
     // Checks that need the whole system (e.g. the stroke against the box); returns the
     // offending key and a message, or an empty key when the drive is fine.

@@ -47,8 +47,10 @@ class SawToothFloor final : public FloorDrive {
 };
 
 constexpr DriveParameter kParameters[] = {
-    {"drive.vb", &Drive::vb, 0.72, false, "V_b, the floor's rising speed in units of sqrt(4 g r1)"},
-    {"drive.amplitude", &Drive::amplitude, 0.1, false, "A, the stroke; the period is A / v_b"},
+    // V_b, the floor's rising speed in units of sqrt(4 g r1)
+    {"drive.vb", &Drive::vb, 0.72, false},
+    // A, the stroke; the period is A / v_b
+    {"drive.amplitude", &Drive::amplitude, 0.1, false},
 };
 
 // The floor at its top must leave room for the largest sphere below the ceiling.
@@ -63,12 +65,7 @@ std::pair<std::string, std::string> check_stroke(const System& s) {
 } // namespace
 
 const DriveInfo kSawToothDrive{
-    DriveKind::SawTooth,
-    "saw-tooth",
-    "floor rises at v_b from 0 to the amplitude A, then drops back at once",
-    kParameters,
-    check_stroke,
-    make_floor<SawToothFloor>,
+    DriveKind::SawTooth, "saw-tooth", kParameters, check_stroke, make_floor<SawToothFloor>,
 };
 
 } // namespace granclock::detail

@@ -25,18 +25,14 @@ class ThermalFloor final : public FloorDrive {
 };
 
 constexpr DriveParameter kParameters[] = {
-    {"drive.temperature", &Drive::temperature, 1.0, false, "k_B T of the wall, in m1 g r1"},
+    // k_B T of the wall, in m1 g r1
+    {"drive.temperature", &Drive::temperature, 1.0, false},
 };
 
 } // namespace
 
 const DriveInfo kThermalDrive{
-    DriveKind::Thermal,
-    "thermal",
-    "floor at z = 0 re-emits each sphere from a wall Maxwellian at temperature T",
-    kParameters,
-    no_system_check,
-    make_floor<ThermalFloor>,
+    DriveKind::Thermal, "thermal", kParameters, no_system_check, make_floor<ThermalFloor>,
 };
 
 } // namespace granclock::detail

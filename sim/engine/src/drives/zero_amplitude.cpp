@@ -17,17 +17,14 @@ class ZeroAmplitudeFloor final : public FloorDrive {
 };
 
 constexpr DriveParameter kParameters[] = {
-    {"drive.vb", &Drive::vb, 0.72, true, "V_b, the floor speed in units of sqrt(4 g r1)"},
+    // V_b, the floor speed in units of sqrt(4 g r1)
+    {"drive.vb", &Drive::vb, 0.72, true},
 };
 
 } // namespace
 
 const DriveInfo kZeroAmplitudeDrive{
-    DriveKind::ZeroAmplitude,
-    "zero-amplitude",
-    "floor fixed at z = 0; every hit gives the kick of a floor rising at v_b",
-    kParameters,
-    no_system_check,
+    DriveKind::ZeroAmplitude,       "zero-amplitude", kParameters, no_system_check,
     make_floor<ZeroAmplitudeFloor>,
 };
 
