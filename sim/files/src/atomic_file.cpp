@@ -1,5 +1,7 @@
 #include "granclock/atomic_file.hpp"
 
+#include <string_view>
+
 #include "granclock/errors.hpp"
 
 #include <filesystem>
@@ -9,6 +11,12 @@ namespace fs = std::filesystem;
 
 std::string partial_path(const std::string& final_path) {
     return final_path + ".partial";
+}
+
+std::string final_path_of(const std::string& path) {
+    constexpr std::string_view kSuffix = ".partial";
+    const bool partial = path.size() > kSuffix.size() && path.ends_with(kSuffix);
+    return partial ? path.substr(0, path.size() - kSuffix.size()) : path;
 }
 
 void make_parent_folders(const std::string& final_path) {

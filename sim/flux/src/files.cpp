@@ -24,7 +24,6 @@ void write_parameters(const h5::Group& group, const FluxModel& model) {
 }
 
 void with_hdf5_file(const std::string& path, const std::function<void(const h5::Group&)>& fill) {
-    const h5::QuietErrors quiet; // failures are reported as exceptions
     write_atomically(path,
                      [&](const std::string& partial) { fill(h5::Group::create_file(partial)); });
 }

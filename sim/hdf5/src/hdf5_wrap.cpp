@@ -3,24 +3,57 @@
 #include "granclock/errors.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <filesystem>
 #include <functional>
 #include <numeric>
 
 namespace granclock::h5 {
 namespace {
 
-// The first message of the current error stack, where the failure was detected.
-herr_t take_innermost(unsigned n, const H5E_error2_t* error, void* message) {
-    if (n == 0 && error->desc != nullptr) *static_cast<std::string*>(message) = error->desc;
+// What the error stack says: its innermost message, where the failure was detected, and
+// whether any level blames a full disk or a checksum.
+struct Hdf5Failure {
+    std::string innermost;
+    bool disk_full = false;
+    bool size_limit = false;
+    bool checksum = false;
+};
+
+herr_t note_level(unsigned n, const H5E_error2_t* error, void* data) {
+    auto& failure = *static_cast<Hdf5Failure*>(data);
+    const std::string desc = error->desc != nullptr ? error->desc : "";
+    if (n == 0) failure.innermost = desc;
+    // HDF5 reports a failed write(2) only as text: "errno = 28, error message = ...".
+    if (desc.find("errno = " + std::to_string(ENOSPC) + ",") != std::string::npos)
+        failure.disk_full = true;
+    if (desc.find("errno = " + std::to_string(EFBIG) + ",") != std::string::npos)
+        failure.size_limit = true;
+    if (desc.find("checksum") != std::string::npos || desc.find("Fletcher32") != std::string::npos)
+        failure.checksum = true;
     return 0;
 }
 
-std::string innermost_hdf5_message() {
-    std::string message;
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_innermost, &message);
+Hdf5Failure take_failure() {
+    Hdf5Failure failure;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, note_level, &failure);
     H5Eclear2(H5E_DEFAULT);
-    return message;
+    return failure;
 }
+
+std::string folder_of(const std::string& file) {
+    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+    return folder.empty() ? "." : folder.string();
+}
+
+// Before main(): HDF5 prints nothing (its failures become exceptions), and it does not
+// close files from an exit handler. After a write failed, that handler would retry the
+// failed writes and crash; every file this program opens is closed by its Handle.
+const bool kLibraryConfigured = [] {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+}();
 
 Handle own(hid_t id, Handle::Closer close, const std::string& file, const std::string& object,
            const std::string& what) {
@@ -63,6 +96,24 @@ Handle simple_space(const std::vector<hsize_t>& shape, const std::vector<hsize_t
                H5Sclose, file, object, "cannot make a dataspace");
 }
 
+// Chunked layout of `chunk` with the given compression and, last in the pipeline so that
+// it is the first check on reading, a Fletcher-32 checksum of each chunk.
+Handle chunked_properties(const std::vector<hsize_t>& chunk, int deflate_level,
+                          const std::string& file, const std::string& object) {
+    Handle properties = own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, object,
+                            "cannot make dataset properties");
+    const hid_t p = properties.get();
+    check(H5Pset_chunk(p, static_cast<int>(chunk.size()), chunk.data()), file, object,
+          "cannot set the chunk shape");
+    if (deflate_level > 0) {
+        check(H5Pset_shuffle(p), file, object, "cannot set the shuffle filter");
+        check(H5Pset_deflate(p, static_cast<unsigned>(deflate_level)), file, object,
+              "cannot set deflate compression");
+    }
+    check(H5Pset_fletcher32(p), file, object, "cannot set the checksum filter");
+    return properties;
+}
+
 } // namespace
 
 Handle& Handle::operator=(Handle&& other) noexcept {
@@ -79,19 +130,17 @@ void Handle::reset() {
     id_ = H5I_INVALID_HID;
 }
 
-QuietErrors::QuietErrors() {
-    H5Eget_auto2(H5E_DEFAULT, &previous_, &previous_data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-}
-
-QuietErrors::~QuietErrors() {
-    H5Eset_auto2(H5E_DEFAULT, previous_, previous_data_);
-}
-
 void fail(const std::string& file, const std::string& object, const std::string& what) {
-    const std::string detail = innermost_hdf5_message();
+    const Hdf5Failure failure = take_failure();
+    if (failure.disk_full)
+        throw RunError(folder_of(file) + ": the disk is full (while writing " + file + ")");
+    if (failure.size_limit)
+        throw RunError(file + ": the file size limit of this process is reached");
+    if (failure.checksum)
+        throw RunError(file + ": " + object +
+                       ": damaged: its checksum does not match what was written");
     throw RunError(file + ": " + object + ": " + what +
-                   (detail.empty() ? "" : " (" + detail + ")"));
+                   (failure.innermost.empty() ? "" : " (" + failure.innermost + ")"));
 }
 
 template <>
@@ -125,7 +174,13 @@ Group::Group(Handle handle, std::string file, std::string path)
     : handle_(std::move(handle)), file_(std::move(file)), path_(std::move(path)) {}
 
 Group Group::create_file(const std::string& path) {
-    return Group(own(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+    Handle access =
+        own(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "/", "cannot make file access properties");
+    // The 1.8 object headers and later carry checksums of their own: attributes and the
+    // file's structure are checked on reading as the datasets' contents are.
+    check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), path, "/",
+          "cannot choose the file format");
+    return Group(own(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
                      path, "/", "cannot create the file"),
                  path, "/");
 }
@@ -217,12 +272,20 @@ template std::uint64_t Group::number<std::uint64_t>(const std::string&) const;
 
 void Group::set_text(const std::string& name, const std::string& value) const {
     const std::string object = path_ + "@" + name;
-    // A string of another length needs a new attribute; the old one's space is reused.
-    if (has_attribute(name))
-        check(H5Adelete(id(), name.c_str()), file_, object, "cannot replace the attribute");
     Handle type = text_type(value.size(), file_, object);
     Handle attribute;
-    create_attribute(name, type.get(), attribute);
+    if (has_attribute(name)) {
+        attribute = open_attribute(name);
+        Handle stored = own(H5Aget_type(attribute.get()), H5Tclose, file_, object,
+                            "cannot read the attribute's type");
+        // Same length: rewritten in place. Another length needs a new attribute, and HDF5
+        // does not always reuse the old one's space: text rewritten often keeps one length.
+        if (H5Tget_size(stored.get()) != H5Tget_size(type.get())) {
+            attribute.reset();
+            check(H5Adelete(id(), name.c_str()), file_, object, "cannot replace the attribute");
+        }
+    }
+    if (attribute.get() < 0) create_attribute(name, type.get(), attribute);
     check(H5Awrite(attribute.get(), type.get(), value.c_str()), file_, object,
           "cannot write the attribute");
 }
@@ -259,20 +322,11 @@ Dataset Dataset::create_rows(const Group& parent, const std::string& name, hid_t
         chunk.push_back(extent);
     }
     Handle space = simple_space(shape, max_shape, parent.file(), path);
-    Handle properties = own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, parent.file(), path,
-                            "cannot make dataset properties");
-    const hid_t p = properties.get();
-    check(H5Pset_chunk(p, static_cast<int>(chunk.size()), chunk.data()), parent.file(), path,
-          "cannot set the chunk shape");
-    if (storage.deflate_level > 0) {
-        check(H5Pset_shuffle(p), parent.file(), path, "cannot set the shuffle filter");
-        check(H5Pset_deflate(p, static_cast<unsigned>(storage.deflate_level)), parent.file(), path,
-              "cannot set deflate compression");
-    }
-    return Dataset(
-        own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT, p, H5P_DEFAULT),
-            H5Dclose, parent.file(), path, "cannot create the dataset"),
-        parent.file(), path);
+    Handle properties = chunked_properties(chunk, storage.deflate_level, parent.file(), path);
+    return Dataset(own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT,
+                                  properties.get(), H5P_DEFAULT),
+                       H5Dclose, parent.file(), path, "cannot create the dataset"),
+                   parent.file(), path);
 }
 
 void Dataset::write_array_raw(const Group& parent, const std::string& name,
@@ -285,8 +339,12 @@ void Dataset::write_array_raw(const Group& parent, const std::string& name,
               "cannot replace the dataset");
     }
     Handle space = simple_space(shape, shape, parent.file(), path);
+    // A chunk cannot be empty: an array with no elements has nothing to check either.
+    const bool empty = std::find(shape.begin(), shape.end(), hsize_t{0}) != shape.end();
+    Handle properties = empty ? Handle(H5Pcopy(H5P_DATASET_CREATE_DEFAULT), H5Pclose)
+                              : chunked_properties(shape, 0, parent.file(), path);
     Dataset created(own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT,
-                                   H5P_DEFAULT, H5P_DEFAULT),
+                                   properties.get(), H5P_DEFAULT),
                         H5Dclose, parent.file(), path, "cannot create the dataset"),
                     parent.file(), path);
     created.write_all_raw(data, type);
@@ -295,10 +353,11 @@ void Dataset::write_array_raw(const Group& parent, const std::string& name,
 void Dataset::write_text(const Group& parent, const std::string& name, const std::string& value) {
     const std::string path = parent.path_of(name);
     Handle type = text_type(value.size(), parent.file(), path);
-    Handle space =
-        own(H5Screate(H5S_SCALAR), H5Sclose, parent.file(), path, "cannot make a dataspace");
+    const std::vector<hsize_t> one{1};
+    Handle space = simple_space(one, one, parent.file(), path);
+    Handle properties = chunked_properties(one, 0, parent.file(), path);
     Handle dataset = own(H5Dcreate2(parent.id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                                    H5P_DEFAULT, H5P_DEFAULT),
+                                    properties.get(), H5P_DEFAULT),
                          H5Dclose, parent.file(), path, "cannot create the dataset");
     check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.c_str()),
           parent.file(), path, "cannot write the dataset");
@@ -306,6 +365,9 @@ void Dataset::write_text(const Group& parent, const std::string& name, const std
 
 std::string Dataset::read_text(const Group& parent, const std::string& name) {
     const Dataset dataset = open(parent, name);
+    // One string: a scalar (files of format 1.1 and before) or a single element.
+    if (!(dataset.shape_.empty() || dataset.shape_ == std::vector<hsize_t>{1}))
+        dataset.fail("holds more than one string");
     Handle stored = own(H5Dget_type(dataset.handle_.get()), H5Tclose, parent.file(), dataset.path_,
                         "cannot read the dataset's type");
     return h5::read_text(stored.get(), parent.file(), dataset.path_, [&](hid_t type, char* out) {

@@ -5,6 +5,7 @@
 #include "granclock/scene_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace granclock::runfile {
@@ -112,7 +113,6 @@ constexpr FormatVersion kOurs{kFormatMajor, kFormatMinor};
 } // namespace
 
 h5::Group open_run_file(const std::string& path, bool writable) {
-    h5::QuietErrors quiet;
     if (H5Fis_hdf5(path.c_str()) <= 0)
         throw InputError(path + ": not a granclock run file (not an HDF5 file)");
     h5::Group root = h5::Group::open_file(path, writable);
@@ -224,12 +224,43 @@ void Series::truncate_after(double time) {
         c.truncate(static_cast<hsize_t>(kept));
 }
 
+// ---- Size estimate --------------------------------------------------------------------
+
+namespace {
+
+// What HDF5 adds for each chunk (its index entry and checksum) and for the file's
+// structure (object headers, attributes, the scene text aside), rounded up.
+constexpr std::uint64_t kChunkOverhead = 96;
+constexpr std::uint64_t kFileOverhead = 64 * 1024;
+
+std::uint64_t samples_by(double interval, double time) {
+    return interval > 0 ? static_cast<std::uint64_t>(std::floor(time / interval)) + 1 : 0;
+}
+
+std::uint64_t series_bytes(const Series::Spec& spec, std::uint64_t samples) {
+    std::uint64_t bytes = 0;
+    for (const Series::Column& c : spec.columns) {
+        const std::uint64_t rows = c.storage.chunk_rows;
+        const std::uint64_t chunks = (samples + rows - 1) / rows;
+        std::uint64_t row_bytes = H5Tget_size(c.type);
+        for (const hsize_t extent : c.row_shape)
+            row_bytes *= extent;
+        bytes += chunks * (rows * row_bytes + kChunkOverhead);
+    }
+    return bytes;
+}
+
+} // namespace
+
 // ---- Checkpoint and statistics -------------------------------------------------------
 
 // Two slots, written in turn; the `slot` attribute of /checkpoint names the last complete
 // one and is set only after that slot is written and flushed. A run killed while it
 // writes a checkpoint so keeps the previous one whole.
 namespace {
+// The longest text of a std::mt19937_64 state: 312 words of up to 20 digits and spaces.
+constexpr std::size_t kRngTextLength = 312 * 21 + 8;
+
 std::string slot_name(int slot) {
     return "slot" + std::to_string(slot);
 }
@@ -264,7 +295,10 @@ void write_checkpoint(const h5::Group& root, const EngineState& state) {
     h5::Dataset::write_array(slot, "velocity", {n, 3}, state.velocity.data());
     h5::Dataset::write_array(slot, "since_last_collision", {n}, state.since_last_collision.data());
     write_event_counts(slot.open_or_create_group("events"), state.stats);
-    slot.set_text("rng_state", state.rng_state);
+    // Padded to one length (NULs, which reading drops), so that it is rewritten in place.
+    std::string rng_text = state.rng_state;
+    rng_text.resize(std::max(rng_text.size(), kRngTextLength), '\0');
+    slot.set_text("rng_state", rng_text);
     slot.set_number("time", state.time);
     root.flush_file();
     group.set_number("slot", std::int64_t{target});
@@ -290,3 +324,22 @@ void write_statistics(const h5::Group& root, const EventStats& stats, double wal
 }
 
 } // namespace granclock::runfile
+
+namespace granclock {
+
+std::uint64_t run_file_bytes(const Scene& scene, double time) {
+    using runfile::Series;
+    const Outputs& o = scene.outputs;
+    const auto n = static_cast<std::uint64_t>(scene.system.particle_count());
+    // Two checkpoint slots: species, position, velocity, time since the last collision.
+    const std::uint64_t checkpoints = 2 * n * (1 + 3 * 8 + 3 * 8 + 8);
+    return runfile::kFileOverhead + 2 * n * 9 + checkpoints +
+           runfile::series_bytes(Series::counts_spec(),
+                                 runfile::samples_by(o.count_interval, time)) +
+           runfile::series_bytes(Series::energy_spec(),
+                                 runfile::samples_by(o.energy_interval, time)) +
+           runfile::series_bytes(Series::frames_spec(n),
+                                 runfile::samples_by(o.frame_interval, time));
+}
+
+} // namespace granclock

@@ -12,7 +12,7 @@ inline constexpr const char* kFormat = "granclock-run";
 // The layout's version, major.minor (docs/runfile.md): a reader reads every minor of its
 // major, older and newer, since a minor only adds what older readers may ignore.
 inline constexpr std::int64_t kFormatMajor = 1;
-inline constexpr std::int64_t kFormatMinor = 0;
+inline constexpr std::int64_t kFormatMinor = 1;
 
 // Opens a file and checks that it is a granclock run file this version reads; throws
 // InputError naming the file otherwise.

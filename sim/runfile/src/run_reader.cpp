@@ -30,7 +30,6 @@ std::string existing_run_file(const std::string& path) {
 } // namespace
 
 RunReader::RunReader(const std::string& path) {
-    h5::QuietErrors quiet;
     h5::Group root = runfile::open_run_file(existing_run_file(path), false);
     RunHeader header = runfile::read_header(root);
     Series counts = Series::open(root, Series::counts_spec());
@@ -49,7 +48,6 @@ const RunHeader& RunReader::header() const {
 }
 
 std::vector<Counts> RunReader::counts() const {
-    h5::QuietErrors quiet;
     const Series& series = impl_->counts;
     const hsize_t n = series.samples();
     const auto time = series.column(runfile::kCountTime).read<double>(0, n);
@@ -65,7 +63,6 @@ std::vector<Counts> RunReader::counts() const {
 }
 
 std::vector<Energy> RunReader::energies() const {
-    h5::QuietErrors quiet;
     const Series& series = impl_->energy;
     const hsize_t n = series.samples();
     const auto time = series.column(runfile::kEnergyTime).read<double>(0, n);
@@ -82,12 +79,10 @@ std::size_t RunReader::frame_count() const {
 }
 
 std::vector<double> RunReader::frame_times() const {
-    h5::QuietErrors quiet;
     return impl_->frames.column(runfile::kFrameTime).read<double>(0, frame_count());
 }
 
 FrameData RunReader::frame(std::size_t index) const {
-    h5::QuietErrors quiet;
     const std::size_t n = frame_count();
     if (index >= n)
         throw InputError(impl_->file() + ": frame " + std::to_string(index) +
@@ -101,12 +96,10 @@ FrameData RunReader::frame(std::size_t index) const {
 }
 
 bool RunReader::has_checkpoint() const {
-    h5::QuietErrors quiet;
     return runfile::has_checkpoint(impl_->root);
 }
 
 EngineState RunReader::checkpoint() const {
-    h5::QuietErrors quiet;
     if (!runfile::has_checkpoint(impl_->root))
         throw InputError(impl_->file() + ": the run file holds no checkpoint");
     return runfile::read_checkpoint(impl_->root);

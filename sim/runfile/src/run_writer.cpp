@@ -1,8 +1,10 @@
 #include "granclock/atomic_file.hpp"
+#include "granclock/disk_space.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/runfile.hpp"
 #include "run_layout.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -45,19 +47,69 @@ struct RunWriter::Impl {
     }
     std::size_t particles() const { return header.species.size(); }
 
+    // Runs one write; after a failed one the file is not written again (HDF5 would retry
+    // the failed writes on every flush).
+    template <class Write>
+    void guarded(Write write) {
+        if (broken)
+            throw RunError(partial_file + ": an earlier write failed; the run cannot go on");
+        try {
+            write();
+        } catch (const RunError&) {
+            broken = true;
+            throw;
+        }
+    }
+    // Throws RunError when the disk cannot take what the run writes up to `until`.
+    void check_room(double until, const std::string& consequence) const;
+
     RunHeader header;
     std::string final_path;
     std::string partial_file;
     std::optional<OpenFile> file;
     std::vector<Counts> pending_counts;
     std::vector<Energy> pending_energy;
+    double last_checkpoint = -1;
+    bool broken = false;
 };
+
+void RunWriter::Impl::check_room(double until, const std::string& consequence) const {
+    const Scene& scene = header.scene;
+    const std::uint64_t written = last_checkpoint < 0 ? 0 : run_file_bytes(scene, last_checkpoint);
+    // A quarter more than the estimate: HDF5 may place a rewritten object anew before it
+    // frees the old one.
+    const std::uint64_t needed = (run_file_bytes(scene, until) - written) * 5 / 4;
+    const std::uint64_t room = room_for(partial_file);
+    if (room >= needed) return;
+    const std::string folder = fs::path(partial_file).parent_path().string();
+    throw RunError((folder.empty() ? "." : folder) + ": the disk is full: " + describe_bytes(room) +
+                   " free, the run needs about " + describe_bytes(needed) + " more up to t = " +
+                   std::to_string(static_cast<long long>(until)) + "; " + consequence);
+}
+
+namespace {
+
+// Where the next checkpoint after one at `time` can lie at the latest: the next multiple
+// of the interval rounded up to the rebase grid, and never past the end's boundary.
+double next_checkpoint_bound(const Scene& scene, double time) {
+    const double grid = scene.engine.rebase_interval;
+    const double end = scene.outputs.duration + grid;
+    const double interval = scene.outputs.checkpoint_interval;
+    return interval > 0 ? std::min(time + interval + grid, end) : end;
+}
+
+} // namespace
 
 RunWriter::Impl::~Impl() {
     if (!file) return;
+    if (broken) {
+        file.reset();
+        // Without a checkpoint there is nothing to resume: leave nothing behind.
+        if (last_checkpoint < 0) discard_file(partial_file);
+        return;
+    }
     // Not finished: keep what was recorded in the .partial file for resume or inspection.
     try {
-        h5::QuietErrors quiet;
         flush_pending();
         file->root.flush_file();
     } catch (const std::exception& error) {
@@ -115,9 +167,12 @@ RunWriter& RunWriter::operator=(RunWriter&&) noexcept = default;
 RunWriter::~RunWriter() = default;
 
 RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
-    h5::QuietErrors quiet;
+    if (fs::is_directory(path)) throw InputError(path + ": is a folder; name the run file");
     auto impl = std::make_unique<Impl>(header, path);
     make_parent_folders(path);
+    impl->check_room(
+        next_checkpoint_bound(header.scene, 0),
+        "nothing was written (free some space, or write the run elsewhere with --out)");
     try {
         h5::Group root = h5::Group::create_file(impl->partial_file);
         runfile::write_header(root, header);
@@ -135,7 +190,6 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
 }
 
 RunWriter RunWriter::resume(const std::string& path) {
-    h5::QuietErrors quiet;
     const std::string partial = partial_path(path);
     const bool finished = fs::exists(path);
     if (!finished && !fs::exists(partial)) throw InputError(path + ": no such run file");
@@ -164,6 +218,7 @@ RunWriter RunWriter::resume(const std::string& path) {
     for (Series* series : {&counts, &energy, &frames})
         series->truncate_after(resumed_at);
     root.flush_file();
+    impl->last_checkpoint = resumed_at;
     impl->file.emplace(
         Impl::OpenFile{std::move(root), std::move(counts), std::move(energy), std::move(frames)});
     return RunWriter(std::move(impl));
@@ -173,54 +228,65 @@ void RunWriter::append_counts(const Counts& counts) {
     impl_->open_file();
     impl_->pending_counts.push_back(counts);
     if (impl_->pending_counts.size() < kBufferedSamples) return;
-    h5::QuietErrors quiet;
-    impl_->flush_counts();
+    impl_->guarded([&] { impl_->flush_counts(); });
 }
 
 void RunWriter::append_energy(const Energy& energy) {
     impl_->open_file();
     impl_->pending_energy.push_back(energy);
     if (impl_->pending_energy.size() < kBufferedSamples) return;
-    h5::QuietErrors quiet;
-    impl_->flush_energy();
+    impl_->guarded([&] { impl_->flush_energy(); });
 }
 
 void RunWriter::append_frame(const FrameData& frame) {
-    h5::QuietErrors quiet;
     Series& frames = impl_->open_file().frames;
     const std::size_t n = impl_->particles();
     if (frame.positions.size() != 3 * n)
         throw RunError(impl_->partial_file + ": /frames/positions: a frame of " +
                        std::to_string(frame.positions.size()) + " coordinates for " +
                        std::to_string(n) + " spheres (3 each)");
-    frames.column(runfile::kFrameTime).append(&frame.time, 1);
-    frames.column(runfile::kFrameFloor).append(&frame.floor_height, 1);
-    frames.column(runfile::kFramePositions).append(frame.positions.data(), 1);
+    impl_->guarded([&] {
+        frames.column(runfile::kFrameTime).append(&frame.time, 1);
+        frames.column(runfile::kFrameFloor).append(&frame.floor_height, 1);
+        frames.column(runfile::kFramePositions).append(frame.positions.data(), 1);
+    });
 }
 
 void RunWriter::write_checkpoint(const EngineState& state) {
-    h5::QuietErrors quiet;
     Impl::OpenFile& file = impl_->open_file();
     if (state.species.size() != impl_->particles())
         throw RunError(impl_->partial_file + ": /checkpoint: a state of " +
                        std::to_string(state.species.size()) + " spheres for a run of " +
                        std::to_string(impl_->particles()));
-    // Series first, so that the file is consistent up to the checkpoint's time.
-    impl_->flush_pending();
-    runfile::write_checkpoint(file.root, state);
-    file.root.flush_file();
+    impl_->guarded([&] {
+        // Series first, so that the file is consistent up to the checkpoint's time.
+        impl_->flush_pending();
+        runfile::write_checkpoint(file.root, state);
+        file.root.flush_file();
+    });
+    impl_->last_checkpoint = state.time;
+    // After the end's checkpoint only the statistics follow.
+    if (state.time < impl_->header.scene.outputs.duration)
+        impl_->check_room(next_checkpoint_bound(impl_->header.scene, state.time),
+                          "stopped at the complete checkpoint at t = " +
+                              std::to_string(static_cast<long long>(state.time)));
+}
+
+double RunWriter::checkpoint_time() const {
+    return impl_->last_checkpoint;
 }
 
 void RunWriter::write_event_stats(const EventStats& stats, double wall_seconds) {
-    h5::QuietErrors quiet;
-    runfile::write_statistics(impl_->open_file().root, stats, wall_seconds);
+    impl_->guarded(
+        [&] { runfile::write_statistics(impl_->open_file().root, stats, wall_seconds); });
 }
 
 void RunWriter::finish() {
-    h5::QuietErrors quiet;
     Impl::OpenFile& file = impl_->open_file();
-    impl_->flush_pending();
-    file.root.flush_file();
+    impl_->guarded([&] {
+        impl_->flush_pending();
+        file.root.flush_file();
+    });
     impl_->file.reset(); // closes every handle, so the file on disk is complete
     commit_file(impl_->partial_file, impl_->final_path);
 }

@@ -11,6 +11,10 @@ namespace granclock {
 // Where `final_path` is written until it is complete: `final_path + ".partial"`.
 std::string partial_path(const std::string& final_path);
 
+// The final path a partial file stands for (`run.h5.partial` -> `run.h5`); any other
+// path is returned as it is.
+std::string final_path_of(const std::string& path);
+
 // Makes the missing folders above `final_path`; throws RunError naming the folder.
 void make_parent_folders(const std::string& final_path);
 

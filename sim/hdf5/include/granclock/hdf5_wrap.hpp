@@ -1,7 +1,9 @@
 // Small RAII layer over the HDF5 C API: owned identifiers, groups with attributes, and
 // datasets of rows that grow along their first dimension. Every failure becomes a
-// RunError naming the file and the object. Shared by the libraries that write HDF5
-// files (run files, the flux model's files); not part of their public headers.
+// RunError naming the file and the object; HDF5's own error printing is off for the whole
+// program. Every dataset carries a Fletcher-32 checksum and every file HDF5's metadata
+// checksums, so damage is reported, never read as data. Shared by the libraries that
+// write HDF5 files (run files, the flux model's files); not part of their public headers.
 #pragma once
 
 #include <hdf5.h>
@@ -34,21 +36,8 @@ class Handle {
     Closer close_ = nullptr;
 };
 
-// Stops HDF5 from printing its error stack while alive: its failures are reported as
-// exceptions instead, with the innermost HDF5 message appended.
-class QuietErrors {
-  public:
-    QuietErrors();
-    ~QuietErrors();
-    QuietErrors(const QuietErrors&) = delete;
-    QuietErrors& operator=(const QuietErrors&) = delete;
-
-  private:
-    H5E_auto2_t previous_ = nullptr;
-    void* previous_data_ = nullptr;
-};
-
-// Throws RunError "<file>: <object>: <what> (<innermost HDF5 message>)".
+// Throws RunError "<file>: <object>: <what> (<innermost HDF5 message>)", or, when HDF5
+// failed because the disk is full or a checksum does not match, a message saying that.
 [[noreturn]] void fail(const std::string& file, const std::string& object, const std::string& what);
 
 // The memory type HDF5 uses for a C++ element type.
@@ -107,14 +96,15 @@ class Dataset {
     // Extendible along the rows, starting empty.
     static Dataset create_rows(const Group& parent, const std::string& name, hid_t type,
                                const std::vector<hsize_t>& row_shape, const RowStorage& storage);
-    // Fixed shape, contiguous; rewritten in place when it exists with the same shape.
+    // Fixed shape, one chunk; rewritten in place when it exists with the same shape.
     // A shape with no elements makes an empty dataset and `data` is not read.
     template <class T>
     static void write_array(const Group& parent, const std::string& name,
                             const std::vector<hsize_t>& shape, const T* data) {
         write_array_raw(parent, name, shape, data, native_type<T>());
     }
-    // A single string (no size limit, unlike an attribute's).
+    // A single string (no size limit, unlike an attribute's), stored as a dataset of one
+    // element so that it can carry a checksum.
     static void write_text(const Group& parent, const std::string& name, const std::string& value);
     static std::string read_text(const Group& parent, const std::string& name);
     static Dataset open(const Group& parent, const std::string& name);

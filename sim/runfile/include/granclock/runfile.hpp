@@ -27,11 +27,18 @@ struct FrameData {
     std::vector<float> positions; // 3 per particle, x y z, in RunHeader::species order
 };
 
+// An upper bound of the bytes the run file of `scene` holds once its series reach
+// `time`: every chunk allocated whole and uncompressed (docs/runfile.md). The disk
+// checks compare it with the room the file has.
+std::uint64_t run_file_bytes(const Scene& scene, double time);
+
 class RunWriter {
   public:
     // Starts a new run file. While the run goes on the data live in `path + ".partial"`,
     // flushed at every checkpoint so that a killed run leaves a readable file there;
-    // finish() renames it to `path`. Missing parent folders are made.
+    // finish() renames it to `path`. Missing parent folders are made. Throws InputError
+    // when `path` is a folder, RunError when the disk has no room for the run's first
+    // checkpoint interval (nothing is left behind then).
     static RunWriter create(const std::string& path, const RunHeader& header);
     // Reopens a finished (`path`) or killed (`path + ".partial"`) run to continue it from
     // its last checkpoint: series samples later than the checkpoint's time are dropped.
@@ -39,13 +46,19 @@ class RunWriter {
     static RunWriter resume(const std::string& path);
     RunWriter(RunWriter&&) noexcept;
     RunWriter& operator=(RunWriter&&) noexcept;
-    ~RunWriter(); // without finish(): flushes and leaves the .partial file
+    // Without finish(): flushes and leaves the .partial file, unless a write failed
+    // before the first checkpoint (then nothing worth resuming is there, and it goes).
+    ~RunWriter();
 
     void append_counts(const Counts& counts);
     void append_energy(const Energy& energy);
     void append_frame(const FrameData& frame);
-    // Replaces the previous checkpoint and flushes the file.
+    // Replaces the previous checkpoint and flushes the file. Then, if the disk has no
+    // room for the next checkpoint interval, throws RunError: the run stops at this
+    // complete checkpoint instead of failing in a write that would damage the file.
     void write_checkpoint(const EngineState& state);
+    // The time of the last complete checkpoint in the file; -1 when there is none.
+    double checkpoint_time() const;
     void write_event_stats(const EventStats& stats, double wall_seconds);
     // Flushes, closes and renames the file to its final path.
     void finish();
