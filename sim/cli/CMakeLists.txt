@@ -11,7 +11,7 @@ add_executable(granclock ${cli_sources})
 # The binary sits at build/granclock, where the README's first command runs it.
 set_target_properties(granclock PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(granclock PRIVATE granclock_run granclock_engine granclock_scene
-                                        granclock_runfile granclock_flux granclock_interrupt
+                                        granclock_runfile granclock_files granclock_flux granclock_interrupt
                                         granclock_analysis nlohmann_json::nlohmann_json
                                         CLI11::CLI11)
 if(GRANCLOCK_WITH_RENDER)

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "run_media.hpp"
 
+#include "granclock/atomic_file.hpp"
 #include "granclock/interrupt.hpp"
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
@@ -87,29 +88,21 @@ Run prepare_resume(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>&
     if (!flags.scene.empty() || !flags.sets.empty())
         throw InputError("--resume " + flags.resume +
                          ": the run continues with its own scene; give no SCENE and no --set");
-    Run run = Run::resume(flags.resume);
+    // The run's own name, also when given as the partial file a killed run left.
+    Run run = Run::resume(final_path_of(flags.resume));
     // The run's own scene for its drawing tables; the simulator's came with the header.
     SceneReader reader(run.header().scene_text, flags.resume);
     media = make_run_media(reader, run.header().scene, flags.media);
     return run;
 }
 
-// What the user hears at the end of a stopped or failed run.
-void report_unfinished(const Run& run, const RunOutcome& outcome) {
-    const std::string partial = run.path() + ".partial";
-    if (outcome.kind == RunOutcome::Kind::Stopped) {
-        std::fprintf(stderr,
-                     "granclock: interrupted; state at t = %.1f saved in %s "
-                     "(continue with: granclock run --resume %s)\n",
-                     outcome.time, partial.c_str(), run.path().c_str());
-    } else if (outcome.checkpoint_time >= 0) {
-        std::fprintf(stderr,
-                     "granclock: the checkpoint at t = %.1f stays in %s (resume with "
-                     "--resume)\n",
-                     outcome.checkpoint_time, partial.c_str());
-    } else {
-        std::fprintf(stderr, "granclock: %s holds no checkpoint to resume from\n", partial.c_str());
-    }
+// Where a stopped or failed run can be continued from, for the one line that ends it.
+std::string resume_hint(const Run& run, const RunOutcome& outcome) {
+    if (outcome.checkpoint_time < 0) return "no checkpoint was written";
+    char hint[64];
+    std::snprintf(hint, sizeof hint, "the checkpoint at t = %.1f", outcome.checkpoint_time);
+    return std::string(hint) + " stays in " + run.path() +
+           ".partial (continue with: granclock run --resume " + run.path() + ")";
 }
 
 void report_finished(const Run& run, const RunOutcome& outcome) {
@@ -140,8 +133,10 @@ int run_with(const RunFlags& flags) {
         report_finished(run, outcome);
         return 0;
     }
-    report_unfinished(run, outcome);
-    if (outcome.kind == RunOutcome::Kind::Failed) throw RunError(outcome.failure);
+    if (outcome.kind == RunOutcome::Kind::Failed)
+        throw RunError(outcome.failure + "; " + resume_hint(run, outcome));
+    std::fprintf(stderr, "granclock: interrupted at t = %.1f; %s\n", outcome.time,
+                 resume_hint(run, outcome).c_str());
     return 1;
 }
 

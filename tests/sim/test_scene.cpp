@@ -78,7 +78,7 @@ TEST_CASE("bad scenes are refused with the file, the key and what is allowed", "
     require_refused("[drive]\nvb = \"fast\"\n", "drive.vb", "expected a number");
     require_refused("[small]\nradius = -1.0\n", "small.radius", "> 0");
     require_refused("[collisions]\nwall_restitution = 1.5\n", "collisions.wall_restitution",
-                    "[0, 1]");
+                    "(0, 1]");
     require_refused("[container]\nhole_width = 60.0\n", "container.hole_width", "within the wall");
     require_refused("[drive]\nkind = \"sinus\"\n", "drive.kind",
                     "zero-amplitude, saw-tooth, thermal");

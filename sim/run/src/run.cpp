@@ -4,10 +4,107 @@
 #include "granclock/samplers.hpp"
 #include "granclock/trajectories.hpp"
 
+#include "granclock/atomic_file.hpp"
+#include "granclock/disk_space.hpp"
+
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <optional>
 
 namespace granclock {
+namespace {
+
+template <class... Args>
+std::string format(const char* pattern, Args... args) {
+    char text[256];
+    std::snprintf(text, sizeof text, pattern, args...);
+    return text;
+}
+
+// The kinetic energy gravity and the drive can give the spheres, at most and by far: each
+// one lifted to the ceiling and moving at the floor's speed, plus the drive's and the
+// first state's temperatures. A gas above many times this is heated by something else.
+double energy_scale(const Scene& scene) {
+    const System& system = scene.system;
+    double scale = 0;
+    for (const Species& s : system.species) {
+        const double v = system.drive.floor_speed();
+        scale += s.count * (s.mass * (system.gravity * system.container.height + 0.5 * v * v) +
+                            1.5 * (system.drive.temperature + scene.initial.temperature));
+    }
+    return scale;
+}
+
+// Stops a run gone wrong, at each boundary of the rebase grid: a kinetic energy grown far
+// beyond what the drive gives (a runaway), or a projected wall time beyond the limit.
+class Watchdog final : public Sampler {
+  public:
+    Watchdog(const Simulator& sim, const Scene& scene)
+        : sim_(sim), scene_(scene), start_time_(sim.time()), scale_(energy_scale(scene)),
+          next_(boundary_after(sim.time())) {}
+    double next_time() const override { return next_; }
+    void capture(const Trajectory&, RunLog&) override {
+        check_energy();
+        check_wall_time();
+        next_ = boundary_after(next_);
+    }
+
+  private:
+    double boundary_after(double t) const {
+        return sim_.boundary_at_or_after(std::nextafter(t, kNoSample));
+    }
+    void check_energy() const {
+        const double kinetic = sim_.energy().kinetic;
+        if (kinetic <= scene_.limits.energy_growth * scale_) return;
+        const Restitution& e = scene_.system.restitution;
+        const std::string cause =
+            e.particle == 1 && e.wall == 1
+                ? "with restitution 1 the shaken floor heats the gas without bound; lower "
+                  "collisions.particle_restitution or collisions.wall_restitution"
+                : "the gas gains energy faster than it loses it";
+        throw RunError(format("runaway at t = %.0f: the kinetic energy is %.3g, %.0f times what "
+                              "gravity and the drive can give (limits.energy_growth = %g); ",
+                              sim_.time(), kinetic, kinetic / scale_, scene_.limits.energy_growth) +
+                       cause);
+    }
+
+    void check_wall_time() const {
+        // A few seconds first, so that the rate is not that of the first events alone.
+        const double wall = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+        const double done = sim_.time() - start_time_;
+        if (wall < 2.0 || done <= 0) return;
+        const double projected = wall * (scene_.outputs.duration - start_time_) / done;
+        if (projected <= scene_.limits.max_wall_hours * 3600) return;
+        throw RunError(format("the run would take about %.0f hours at its present rate of %.3g "
+                              "time units per second (limits.max_wall_hours = %g); shorten "
+                              "output.duration or raise the limit",
+                              projected / 3600, done / wall, scene_.limits.max_wall_hours));
+    }
+
+    using Clock = std::chrono::steady_clock;
+    const Simulator& sim_;
+    const Scene& scene_;
+    double start_time_;
+    double scale_; // energy_scale(scene_)
+    double next_;
+    Clock::time_point wall_start_ = Clock::now();
+};
+
+// Refuses, before anything is written, a run whose file cannot fit on the disk.
+void check_disk_space(const Scene& scene, const std::string& path) {
+    if (!scene.limits.check_disk_space) return;
+    make_parent_folders(path);
+    const std::uint64_t needed = run_file_bytes(scene, scene.outputs.duration);
+    const std::uint64_t room = room_for(partial_path(path));
+    if (needed <= room) return;
+    throw InputError(path + ": the run file would take up to " + describe_bytes(needed) +
+                     " and the disk has " + describe_bytes(room) +
+                     " free; lengthen the output intervals or shorten output.duration (or set "
+                     "limits.check_disk_space = false)");
+}
+
+} // namespace
 
 struct Run::Impl {
     RunHeader header;
@@ -17,7 +114,6 @@ struct Run::Impl {
     std::optional<Simulator> sim;
     std::optional<RunWriter> writer;
     std::vector<std::unique_ptr<Sampler>> extra;
-    double checkpoint_time = -1;
 
     // The run file's own samplers, in the order they see a shared sample time.
     std::vector<std::unique_ptr<Sampler>> own_samplers() {
@@ -33,13 +129,11 @@ struct Run::Impl {
             std::make_unique<FrameSampler>(Schedule(o.frame_interval, start, at_start), *writer));
         own.push_back(std::make_unique<CheckpointSampler>(
             *sim, Schedule(o.checkpoint_interval, start, false), *writer));
+        own.push_back(std::make_unique<Watchdog>(*sim, header.scene));
         return own;
     }
 
-    void save_checkpoint() {
-        writer->write_checkpoint(sim->checkpoint());
-        checkpoint_time = sim->time();
-    }
+    void save_checkpoint() { writer->write_checkpoint(sim->checkpoint()); }
 };
 
 Run::Run(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -54,6 +148,7 @@ Run Run::create(RunHeader header, const std::string& path) {
     header.species = impl->sim->species();
     impl->header = std::move(header);
     impl->path = path;
+    check_disk_space(scene, path);
     impl->writer.emplace(RunWriter::create(path, impl->header));
     return Run(std::move(impl));
 }
@@ -74,7 +169,6 @@ Run Run::resume(const std::string& path) {
     impl->sim.emplace(scene.system, scene.engine, state);
     impl->path = path;
     impl->resumed = true;
-    impl->checkpoint_time = state.time;
     impl->writer.emplace(RunWriter::resume(path));
     return Run(std::move(impl));
 }
@@ -139,8 +233,10 @@ RunOutcome Run::execute(const std::function<bool()>& stop_requested,
     outcome.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     outcome.collisions = sim.stats().collisions() - collisions_at_start;
-    outcome.checkpoint_time = run.checkpoint_time;
-    run.writer->write_event_stats(sim.stats(), outcome.wall_seconds);
+    outcome.checkpoint_time = run.writer->checkpoint_time();
+    // A failed run's last checkpoint holds its counts; the file may have no room for more.
+    if (outcome.kind != RunOutcome::Kind::Failed)
+        run.writer->write_event_stats(sim.stats(), outcome.wall_seconds);
     for (Sampler* s : samplers)
         for (std::string& file : s->finish())
             outcome.files.push_back(std::move(file));

@@ -2,6 +2,9 @@
 
 #include "granclock/drives.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 namespace granclock {
 namespace {
 
@@ -58,8 +61,11 @@ void check_drive(SceneReader& r, const System& system) {
 
 Restitution read_restitution(SceneReader& r) {
     Restitution e;
-    e.particle = r.number("collisions.particle_restitution", e.particle, unit_interval());
-    e.wall = r.number("collisions.wall_restitution", e.wall, unit_interval());
+    // e = 0 is left out: a perfectly plastic contact ends in a sphere at rest on another,
+    // which an event-driven run can only resolve by endless contacts at one instant.
+    const Range above_zero{0.0, 1.0, true, false};
+    e.particle = r.number("collisions.particle_restitution", e.particle, above_zero);
+    e.wall = r.number("collisions.wall_restitution", e.wall, above_zero);
     e.contact_duration =
         r.number("collisions.contact_duration", e.contact_duration, non_negative());
     return e;
@@ -81,7 +87,7 @@ InitialState read_initial(SceneReader& r, const System& system) {
 
 Outputs read_outputs(SceneReader& r) {
     Outputs o;
-    o.duration = r.number("output.duration", o.duration, positive());
+    o.duration = r.number("output.duration", o.duration, {0.0, kLongestDuration, true, false});
     o.count_interval = r.number("output.count_interval", o.count_interval, non_negative());
     o.frame_interval = r.number("output.frame_interval", o.frame_interval, non_negative());
     o.energy_interval = r.number("output.energy_interval", o.energy_interval, non_negative());
@@ -91,11 +97,33 @@ Outputs read_outputs(SceneReader& r) {
     return o;
 }
 
+Limits read_limits(SceneReader& r) {
+    Limits l;
+    l.check_disk_space = r.boolean("limits.check_disk_space", l.check_disk_space);
+    l.max_wall_hours = r.number("limits.max_wall_hours", l.max_wall_hours, positive());
+    l.energy_growth = r.number("limits.energy_growth", l.energy_growth, {1.0, 1e300, true, false});
+    return l;
+}
+
+// The name becomes file names (out/<name>.h5, media/<name>.mp4): one plain file name.
+std::string read_name(SceneReader& r, const std::string& fallback) {
+    const std::string name = r.text("name", fallback);
+    const bool plain = !name.empty() && name.front() != '.' &&
+                       std::all_of(name.begin(), name.end(), [](unsigned char c) {
+                           return std::isalnum(c) || c == '.' || c == '_' || c == '-' || c == '+';
+                       });
+    if (!plain)
+        throw r.error("name", "\"" + name +
+                                  "\": the name makes file names (out/<name>.h5); use letters, "
+                                  "digits, '.', '_', '-' and '+', not starting with '.'");
+    return name;
+}
+
 } // namespace
 
 Scene read_scene(SceneReader& r) {
     Scene scene;
-    scene.name = r.text("name", scene.name);
+    scene.name = read_name(r, scene.name);
     scene.system.container = read_container(r);
     for (int s : {kSmall, kLarge})
         scene.system.species[s] =
@@ -109,6 +137,7 @@ Scene read_scene(SceneReader& r) {
     check_drive(r, scene.system);
     scene.initial = read_initial(r, scene.system);
     scene.outputs = read_outputs(r);
+    scene.limits = read_limits(r);
     scene.engine.cell_size = r.number("engine.cell_size", scene.engine.cell_size, non_negative());
     scene.engine.rebase_interval =
         r.number("engine.rebase_interval", scene.engine.rebase_interval, positive());

@@ -3,6 +3,8 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -120,6 +122,8 @@ SceneReader::SceneReader(const std::string& text, std::string source,
 
 SceneReader SceneReader::from_file(const std::string& path,
                                    const std::vector<std::string>& overrides) {
+    if (std::filesystem::is_directory(path))
+        throw InputError(path + ": is a folder; give a scene file (TOML)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the scene file");
     std::ostringstream text;
@@ -130,6 +134,15 @@ SceneReader SceneReader::from_file(const std::string& path,
 SceneReader::SceneReader(SceneReader&&) noexcept = default;
 SceneReader& SceneReader::operator=(SceneReader&&) noexcept = default;
 SceneReader::~SceneReader() = default;
+
+namespace {
+// 1e+300, not the 300 digits std::to_string gives.
+std::string shortest_text(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", value);
+    return text;
+}
+} // namespace
 
 InputError SceneReader::error(const std::string& key, const std::string& message) const {
     return InputError(source_ + ": " + key + ": " + message);
@@ -148,8 +161,8 @@ double SceneReader::number(const std::string& key, double fallback, const Range&
                     "expected a number " + allowed.describe() + ", got " + type_name(*node.node()));
     const double value = node.value<double>().value();
     if (!allowed.contains(value))
-        throw error(key, "value " + node.value<std::string>().value_or(std::to_string(value)) +
-                             " is outside the allowed range " + allowed.describe());
+        throw error(key, "value " + shortest_text(value) + " is outside the allowed range " +
+                             allowed.describe());
     return value;
 }
 
@@ -208,7 +221,7 @@ std::vector<double> SceneReader::numbers(const std::string& key, const Range& al
             throw error(key, "expected an array of numbers, found " + type_name(element));
         const double value = element.value<double>().value();
         if (!allowed.contains(value))
-            throw error(key, "element " + std::to_string(value) + " is outside the allowed range " +
+            throw error(key, "element " + shortest_text(value) + " is outside the allowed range " +
                                  allowed.describe());
         values.push_back(value);
     }

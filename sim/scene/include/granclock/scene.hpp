@@ -19,16 +19,30 @@ struct Outputs {
     std::string file;                 // run file; empty: out/<name>.h5
 };
 
+// Longer runs are refused: beyond it the rebase grid's origin loses the precision of
+// its own steps (and no run of this program could get there).
+inline constexpr double kLongestDuration = 1e12;
+
+// Guards that refuse or stop a run gone wrong (docs/scene-keys.md, [limits]).
+struct Limits {
+    bool check_disk_space = true; // refuse a run whose run file would not fit on the disk
+    double max_wall_hours = 168;  // stop a run whose projected wall time is longer
+    double energy_growth = 1000;  // stop a run whose kinetic energy grows beyond this
+                                  // multiple of what gravity and the drive can give
+};
+
 struct Scene {
     std::string name = "scene";
     System system;
     InitialState initial;
     Outputs outputs;
     EngineOptions engine;
+    Limits limits;
 };
 
 // Reads the keys of the simulator's tables ([container], [small], [large],
-// [collisions], [drive], [initial], [output], [engine]) and checks them together.
+// [collisions], [drive], [initial], [output], [engine], [limits]) and checks them
+// together.
 Scene read_scene(SceneReader& reader);
 
 // The default scene compiled into the binary: Fig. 2(a2), Psi = 19, N = 400, V_b = 0.72.
