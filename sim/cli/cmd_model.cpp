@@ -4,6 +4,7 @@
 //   model scan SCENE --scan D=FROM:TO:STEP   attractors, fixed points, Hopf point
 //   model field SCENE --out F.h5             data of the paper's Fig. 3
 #include "commands.hpp"
+#include "file_names.hpp"
 #include "model_scene.hpp"
 
 #include "granclock/flux_io.hpp"
@@ -181,6 +182,7 @@ int scan_command(const ModelArgs& a) {
 
 int field_command(const ModelArgs& a) {
     if (a.out.empty()) throw InputError("model field: give --out FILE.h5");
+    require_extension("--out", a.out, "the flow diagram", {".h5"});
     const Loaded l = load(a);
     const flux::FluxModel model(l.parameters);
     const flux::FlowDiagram f = flux::flow_diagram(model, l.settings);

@@ -1,6 +1,7 @@
 // granclock render / check-frame: frames of a run file drawn off-screen (OSMesa), and
 // the movie of a stored run with the layout of live movies.
 #include "commands.hpp"
+#include "file_names.hpp"
 
 #include "granclock/capture.hpp"
 #include "granclock/errors.hpp"
@@ -13,6 +14,7 @@
 #include "granclock/samplers.hpp"
 #include "granclock/trajectories.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <tuple>
@@ -114,18 +116,34 @@ class RunFrames {
     StoredTrajectory frames_;
 };
 
+// The frame nearest t, when t lies among the frames (half a frame spacing beyond them
+// at most); otherwise InputError saying where the frames are.
+std::size_t frame_near(const StoredTrajectory& frames, const std::vector<double>& times, double t) {
+    const double half_spacing =
+        times.size() > 1 ? 0.5 * (times.back() - times.front()) / double(times.size() - 1) : 0;
+    if (!std::isfinite(t) || t < times.front() - half_spacing || t > times.back() + half_spacing) {
+        char message[160];
+        std::snprintf(message, sizeof message, "--still t=%g: the run's frames span t = %g to %g",
+                      t, times.front(), times.back());
+        throw InputError(message);
+    }
+    return frames.nearest_frame(t);
+}
+
 // "--still t=1234.5" (the frame nearest that time) or "--still 17" (frame index).
-std::size_t still_frame(const StoredTrajectory& frames, const std::string& still) {
+std::size_t still_frame(const StoredTrajectory& frames, const std::vector<double>& times,
+                        const std::string& still) {
     try {
         std::size_t used = 0;
         if (still.rfind("t=", 0) == 0) {
             const double t = std::stod(still.substr(2), &used);
-            if (used + 2 == still.size()) return frames.nearest_frame(t);
+            if (used + 2 == still.size()) return frame_near(frames, times, t);
         } else {
             const long k = std::stol(still, &used);
             if (used == still.size()) return frames.checked_index(k);
         }
-    } catch (const std::logic_error&) {
+    } catch (const std::invalid_argument&) {
+    } catch (const std::out_of_range&) {
     }
     throw InputError("--still: '" + still + "' is neither t=TIME nor a frame index");
 }
@@ -206,17 +224,17 @@ int render_command(const RenderArgs& args) {
     if (args.still.empty() == (args.strip == 0))
         throw InputError("render: give one of --still, --strip or --movie");
     if (args.out.empty()) throw InputError("render: --still and --strip need --out FILE.png");
+    require_extension("--out", args.out, args.still.empty() ? "a strip" : "a still", {".png"});
     RunFrames stored(args.run_file);
     const render::RenderOptions options = options_for(stored.run(), args);
     const auto& times = stored.frames().frame_times();
     render::Renderer renderer;
     if (!args.still.empty()) {
-        const std::size_t k = still_frame(stored.frames(), args.still);
+        const std::size_t k = still_frame(stored.frames(), times, args.still);
         render::write_still(renderer, stored.view_of(stored.draw(k, options)), options, args.out);
         std::printf("wrote %s (frame %zu, t = %g)\n", args.out.c_str(), k, times[k]);
         return 0;
     }
-    if (args.strip < 1 || args.strip > 26) throw InputError("--strip: expected 1..26 panels");
     std::vector<RunFrames::Drawn> drawn;
     std::vector<std::string> labels;
     for (double t : strip_times(stored, args)) {
@@ -267,8 +285,10 @@ void register_render(CLI::App& app, Command& chosen) {
     CLI::App* render = app.add_subcommand("render", "draw a still or a strip of a run's frames");
     add_draw_options(render, *render_args);
     render->add_option("--still", render_args->still, "one frame: t=TIME (nearest) or an index");
-    render->add_option("--strip", render_args->strip,
-                       "N snapshots across one oscillation period, labelled (b1)..(bN)");
+    render
+        ->add_option("--strip", render_args->strip,
+                     "N snapshots across one oscillation period, labelled (b1)..(bN)")
+        ->check(CLI::Range(1, 26));
     render->add_option("--from", render_args->from, "strip: first time (with --to)")
         ->each([render_args](const std::string&) { render_args->has_from = true; });
     render->add_option("--to", render_args->to, "strip: the span of the N panels ends here")
@@ -297,10 +317,13 @@ void register_render(CLI::App& app, Command& chosen) {
     check->add_option("--reference", check_args->reference, "reference PNG")->required();
     check
         ->add_option("--tolerance", check_args->tolerance,
-                     "largest channel difference (0-255) allowed beyond a 1-pixel shift")
-        ->capture_default_str();
+                     "largest channel difference (0-254; 255 would pass anything) allowed "
+                     "beyond a 1-pixel shift")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 254));
     check->add_option("--min-psnr", check_args->min_psnr, "also require this PSNR (dB); 0: off")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 200.0));
     check->add_option("--diff", check_args->difference,
                       "difference image on failure (default: REFERENCE.diff.png)");
     check->callback([&chosen, check_args] {

@@ -1,4 +1,5 @@
 add_library(granclock_engine src/simulator.cpp src/geometry.cpp src/polynomial.cpp src/placement.cpp
+            src/state_check.cpp
                              src/drives/drive_table.cpp src/drives/zero_amplitude.cpp
                              src/drives/saw_tooth.cpp src/drives/thermal.cpp)
 target_include_directories(granclock_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

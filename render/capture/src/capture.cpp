@@ -1,5 +1,7 @@
 #include "granclock/capture.hpp"
 
+#include <cstdio>
+
 namespace granclock {
 
 void MovieSampler::start(const Trajectory& trajectory, const RunLog&) {
@@ -55,6 +57,13 @@ void StillsSampler::capture(const Trajectory& trajectory, RunLog&) {
 std::vector<std::unique_ptr<Sampler>> picture_samplers(SceneReader& reader, const Scene& scene,
                                                        const PictureRequest& request) {
     render::Stills stills = render::read_stills(reader);
+    if (!stills.times.empty() && stills.times.back() > scene.outputs.duration) {
+        char message[128];
+        std::snprintf(message, sizeof message,
+                      "t = %g lies after the run's end (output.duration = %g)", stills.times.back(),
+                      scene.outputs.duration);
+        throw reader.error("stills.times", message);
+    }
     MovieSettings movie = read_movie_settings(reader, "media/" + scene.name + ".mp4");
     if (!request.movie_file.empty()) {
         MovieOverrides overrides;

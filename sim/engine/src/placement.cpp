@@ -1,12 +1,13 @@
 #include "placement.hpp"
 
+#include "sphere_grid.hpp"
+
 #include "granclock/errors.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
-#include <unordered_map>
 
 namespace granclock::detail {
 
@@ -17,50 +18,6 @@ double standard_normal(std::mt19937_64& rng) {
 }
 
 namespace {
-
-// A hash grid of placed spheres for overlap checks in O(1) per trial.
-class PlacementGrid {
-  public:
-    explicit PlacementGrid(double cell) : cell_(cell) {}
-
-    bool overlaps(const double* p, double radius, const ParticleSet& set,
-                  const System& system) const {
-        const auto [cx, cy, cz] = cell_of(p);
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz) {
-                    const auto found = cells_.find(key(cx + dx, cy + dy, cz + dz));
-                    if (found == cells_.end()) continue;
-                    for (int j : found->second) {
-                        const double* q = &set.position[3 * j];
-                        const double sigma = radius + system.species[set.species[j]].radius;
-                        const double d2 = (p[0] - q[0]) * (p[0] - q[0]) +
-                                          (p[1] - q[1]) * (p[1] - q[1]) +
-                                          (p[2] - q[2]) * (p[2] - q[2]);
-                        if (d2 < sigma * sigma * (1 + 1e-9)) return true;
-                    }
-                }
-        return false;
-    }
-
-    void insert(const double* p, int index) {
-        const auto [cx, cy, cz] = cell_of(p);
-        cells_[key(cx, cy, cz)].push_back(index);
-    }
-
-  private:
-    std::array<long, 3> cell_of(const double* p) const {
-        return {static_cast<long>(std::floor(p[0] / cell_)),
-                static_cast<long>(std::floor(p[1] / cell_)),
-                static_cast<long>(std::floor(p[2] / cell_))};
-    }
-    static long key(long x, long y, long z) {
-        return (x * 73856093L) ^ (y * 19349663L) ^ (z * 83492791L);
-    }
-
-    double cell_;
-    std::unordered_map<long, std::vector<int>> cells_;
-};
 
 // Top of the placement region: room for the spheres at a packing fraction of about 0.2.
 double automatic_fill_height(const System& system, const InitialState& initial) {
@@ -81,7 +38,9 @@ ParticleSet place_initial(const System& system, const InitialState& initial, std
     const double top =
         initial.fill_height > 0 ? initial.fill_height : automatic_fill_height(system, initial);
     ParticleSet set;
-    PlacementGrid grid(2 * system.max_radius());
+    SphereGrid grid(2 * system.max_radius(), system, set.species, set.position);
+    // Placed spheres keep a hair of room between them: a first state never starts in contact.
+    constexpr double kApart = -1e-9;
     // Large spheres first: they are the hard ones to fit.
     for (int s : {kLarge, kSmall}) {
         const Species& species = system.species[s];
@@ -106,11 +65,11 @@ ParticleSet place_initial(const System& system, const InitialState& initial, std
                 p[0] = x_min + (x_max - x_min) * uniform01(rng);
                 p[1] = r + (box.depth - 2 * r) * uniform01(rng);
                 p[2] = r + (top - 2 * r) * uniform01(rng);
-            } while (grid.overlaps(p, r, set, system));
+            } while (grid.overlapping(p, r, kApart) >= 0);
             const int index = static_cast<int>(set.species.size());
             set.species.push_back(static_cast<std::uint8_t>(s));
             set.position.insert(set.position.end(), p, p + 3);
-            grid.insert(p, index);
+            grid.insert(index);
             const double spread = std::sqrt(initial.temperature / species.mass);
             for (int d = 0; d < 3; ++d)
                 set.velocity.push_back(spread * standard_normal(rng));

@@ -4,6 +4,7 @@
 #include "floor_drive.hpp"
 #include "geometry.hpp"
 #include "placement.hpp"
+#include "state_check.hpp"
 
 #include "granclock/errors.hpp"
 
@@ -567,17 +568,15 @@ Simulator::Simulator(const System& system, const EngineOptions& options,
 Simulator::Simulator(const System& system, const EngineOptions& options, const EngineState& state)
     : impl_(std::make_unique<Impl>(system, options)) {
     const std::size_t n = state.species.size();
-    if (state.position.size() != 3 * n || state.velocity.size() != 3 * n ||
-        state.since_last_collision.size() != n)
-        throw InputError("checkpoint: inconsistent array sizes");
+    impl_->set_origin(state.time);
+    detail::check_state(system, state, impl_->floor->height_at(impl_->now));
     impl_->load(state.species, state.position, state.velocity);
     for (std::size_t i = 0; i < n; ++i)
         impl_->particles[i].last_collision = -state.since_last_collision[i];
     std::istringstream rng_text(state.rng_state);
     rng_text >> impl_->rng;
-    if (!rng_text) throw InputError("checkpoint: unreadable random-number state");
+    if (!rng_text) throw InputError("its random-number state is unreadable");
     impl_->stats = state.stats;
-    impl_->set_origin(state.time);
     impl_->rebuild();
 }
 

@@ -166,7 +166,13 @@ Run Run::resume(const std::string& path) {
             if (c.time <= state.time) impl->log.counts.push_back(c);
     }
     const Scene& scene = impl->header.scene;
-    impl->sim.emplace(scene.system, scene.engine, state);
+    try {
+        impl->sim.emplace(scene.system, scene.engine, state);
+    } catch (const InputError& bad_state) {
+        throw InputError(
+            format("%s: the checkpoint at t = %g cannot be resumed: ", path.c_str(), state.time) +
+            bad_state.what());
+    }
     impl->path = path;
     impl->resumed = true;
     impl->writer.emplace(RunWriter::resume(path));
