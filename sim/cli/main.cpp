@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        // One line, as every other bad input gets.
+        std::fprintf(stderr, "granclock: error: %s (see granclock --help)\n", e.what());
         return 2;
     }
     try {

@@ -1,7 +1,7 @@
 # Integration tests of the granclock program: they run the built executable on the CI
 # scene and read what it wrote with the project's own readers.
 granclock_add_test(cli_tests
-  SOURCES test_run.cpp test_media.cpp test_errors.cpp cli_support.cpp
+  SOURCES test_run.cpp test_media.cpp test_errors.cpp test_faults.cpp cli_support.cpp
   LIBS granclock_runfile granclock_video
   LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GRANCLOCK_EXE="$<TARGET_FILE:granclock>")

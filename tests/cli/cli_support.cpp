@@ -40,12 +40,12 @@ std::string read_file(const std::string& path) {
     return text.str();
 }
 
-Result run_granclock(const std::string& args) {
+Result run_granclock(const std::string& args, const std::string& shell_prefix) {
     static int calls = 0;
     const std::string out = in_scratch("stdout" + std::to_string(calls));
     const std::string err = in_scratch("stderr" + std::to_string(calls++));
     const std::string command =
-        std::string("'") + GRANCLOCK_EXE + "' " + args + " >'" + out + "' 2>'" + err + "'";
+        shell_prefix + "'" + GRANCLOCK_EXE + "' " + args + " >'" + out + "' 2>'" + err + "'";
     const int status = std::system(command.c_str());
     Result r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

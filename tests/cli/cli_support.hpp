@@ -12,8 +12,9 @@ struct Result {
     std::string err; // stderr
 };
 
-// Runs `granclock ARGS` through the shell (ARGS already quoted where needed).
-Result run_granclock(const std::string& args);
+// Runs `granclock ARGS` through the shell (ARGS already quoted where needed), after the
+// shell commands of `shell_prefix` (e.g. "ulimit -f 100; ").
+Result run_granclock(const std::string& args, const std::string& shell_prefix = "");
 
 // A folder of this test process, removed at exit.
 std::filesystem::path scratch();

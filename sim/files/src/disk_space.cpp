@@ -12,19 +12,31 @@
 namespace granclock {
 namespace fs = std::filesystem;
 
-std::uint64_t room_for(const std::string& file) {
-    const fs::path folder =
-        fs::path(file).parent_path().empty() ? fs::path(".") : fs::path(file).parent_path();
+namespace {
+fs::path folder_of(const std::string& file) {
+    const fs::path folder = fs::path(file).parent_path();
+    return folder.empty() ? fs::path(".") : folder;
+}
+} // namespace
+
+std::string Room::shortage(const std::string& file) const {
+    return size_limited ? file + ": the file size limit of this process is reached"
+                        : folder_of(file).string() + ": the disk is full";
+}
+
+Room room_for(const std::string& file) {
+    const fs::path folder = folder_of(file);
     struct statvfs disk {};
     if (statvfs(folder.c_str(), &disk) != 0)
         throw RunError(folder.string() + ": cannot read how much space the disk has left");
-    std::uint64_t room = static_cast<std::uint64_t>(disk.f_bavail) * disk.f_frsize;
+    Room room{static_cast<std::uint64_t>(disk.f_bavail) * disk.f_frsize, false};
     struct rlimit limit {};
     if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
         std::error_code missing;
         const std::uint64_t size = fs::exists(file) ? fs::file_size(file, missing) : 0;
         const std::uint64_t allowed = static_cast<std::uint64_t>(limit.rlim_cur);
-        room = std::min(room, allowed > size ? allowed - size : 0);
+        const std::uint64_t left = allowed > size ? allowed - size : 0;
+        if (left < room.bytes) room = {left, true};
     }
     return room;
 }

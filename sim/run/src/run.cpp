@@ -96,11 +96,12 @@ void check_disk_space(const Scene& scene, const std::string& path) {
     if (!scene.limits.check_disk_space) return;
     make_parent_folders(path);
     const std::uint64_t needed = run_file_bytes(scene, scene.outputs.duration);
-    const std::uint64_t room = room_for(partial_path(path));
-    if (needed <= room) return;
-    throw InputError(path + ": the run file would take up to " + describe_bytes(needed) +
-                     " and the disk has " + describe_bytes(room) +
-                     " free; lengthen the output intervals or shorten output.duration (or set "
+    const Room room = room_for(partial_path(path));
+    if (needed <= room.bytes) return;
+    throw InputError(path + ": the run file would take up to " + describe_bytes(needed) + " and " +
+                     (room.size_limited ? "the file size limit allows " : "the disk has ") +
+                     describe_bytes(room.bytes) +
+                     " more; lengthen the output intervals or shorten output.duration (or set "
                      "limits.check_disk_space = false)");
 }
 

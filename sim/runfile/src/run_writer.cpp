@@ -79,11 +79,10 @@ void RunWriter::Impl::check_room(double until, const std::string& consequence) c
     // A quarter more than the estimate: HDF5 may place a rewritten object anew before it
     // frees the old one.
     const std::uint64_t needed = (run_file_bytes(scene, until) - written) * 5 / 4;
-    const std::uint64_t room = room_for(partial_file);
-    if (room >= needed) return;
-    const std::string folder = fs::path(partial_file).parent_path().string();
-    throw RunError((folder.empty() ? "." : folder) + ": the disk is full: " + describe_bytes(room) +
-                   " free, the run needs about " + describe_bytes(needed) + " more up to t = " +
+    const Room room = room_for(partial_file);
+    if (room.bytes >= needed) return;
+    throw RunError(room.shortage(partial_file) + ": " + describe_bytes(room.bytes) +
+                   " left, the run needs about " + describe_bytes(needed) + " more up to t = " +
                    std::to_string(static_cast<long long>(until)) + "; " + consequence);
 }
 

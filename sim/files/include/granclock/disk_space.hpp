@@ -8,8 +8,15 @@
 
 namespace granclock {
 
-// Bytes `file` (existing or not) may still grow by; the folder it is in must exist.
-std::uint64_t room_for(const std::string& file);
+struct Room {
+    std::uint64_t bytes = 0;   // what `file` may still grow by
+    bool size_limited = false; // the process's file size limit, not the disk, sets it
+    // "the disk at out/ is full" or "the file size limit of this process is reached".
+    std::string shortage(const std::string& file) const;
+};
+
+// The room of `file` (existing or not); the folder it is in must exist.
+Room room_for(const std::string& file);
 
 // "512 KiB", "3.2 MiB": a size for messages.
 std::string describe_bytes(std::uint64_t bytes);
