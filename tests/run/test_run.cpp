@@ -5,7 +5,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <unistd.h>
 
 using namespace granclock;
@@ -95,4 +98,50 @@ TEST_CASE("a run stopped on request resumes to the uninterrupted run, bit for bi
 TEST_CASE("a run file without a checkpoint cannot be resumed", "[run]") {
     const Scratch scratch;
     CHECK_THROWS_AS(Run::resume(scratch.file("missing.h5")), InputError);
+}
+
+TEST_CASE("a damaged checkpoint is refused with the first bad sphere, not resumed", "[run]") {
+    const Scratch scratch;
+    // A real checkpoint, then one damage at a time written over it as a new checkpoint.
+    const std::string path = scratch.file("damaged.h5");
+    {
+        Run run = Run::create(header_for({"output.duration=40"}), path);
+        REQUIRE(run_to_end(run).kind == RunOutcome::Kind::Finished);
+    }
+    const EngineState good = RunReader(path).checkpoint();
+    const Container box = RunReader(path).header().scene.system.container;
+    struct Damage {
+        const char* what;
+        std::function<void(EngineState&)> apply;
+        const char* named;
+    };
+    const std::vector<Damage> damages = {
+        {"far outside", [](EngineState& s) { s.position[3 * 4] = -500; }, "sphere 4"},
+        {"a NaN velocity", [](EngineState& s) { s.velocity[3 * 5 + 1] = std::nan(""); },
+         "not a finite number"},
+        {"an overlap",
+         [](EngineState& s) { std::copy_n(&s.position[3 * 8], 3, &s.position[3 * 7]); },
+         "overlaps"},
+        {"across the divider, outside the hole",
+         [&](EngineState& s) {
+             s.position[3 * 2] = box.divider_x();
+             s.position[3 * 2 + 2] = box.hole_z_max() + 10;
+         },
+         "crosses the divider"},
+        {"a species changed",
+         [](EngineState& s) { s.species[0] = static_cast<std::uint8_t>(1 - s.species[0]); },
+         "spheres, the run"},
+    };
+    for (const Damage& d : damages) {
+        INFO(d.what);
+        EngineState bad = good;
+        d.apply(bad);
+        {
+            RunWriter writer = RunWriter::resume(path);
+            writer.write_checkpoint(bad);
+            writer.finish();
+        }
+        CHECK_THROWS_WITH(Run::resume(path), Catch::Contains(path) && Catch::Contains(d.named));
+        CHECK_THROWS_AS(Run::resume(path), InputError);
+    }
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <numeric>
@@ -96,9 +97,31 @@ Handle simple_space(const std::vector<hsize_t>& shape, const std::vector<hsize_t
                H5Sclose, file, object, "cannot make a dataspace");
 }
 
+// The fill value of numeric datasets: what a chunk reads as when the chunk index no
+// longer finds it (the 1.8 format's index has no checksum). No sample takes it: as a
+// double or float it is a NaN with a payload of its own, as an integer a large negative
+// number, as a byte 255 (species are 0 or 1).
+std::vector<unsigned char> missing_chunk_pattern(std::size_t element_size) {
+    std::uint64_t bits = element_size == 8   ? 0xFFF8DEADBEEF0001ULL
+                         : element_size == 4 ? 0xFFC0BEEFULL
+                                             : ~0ULL;
+    std::vector<unsigned char> pattern(element_size);
+    std::memcpy(pattern.data(), &bits, std::min(element_size, sizeof bits));
+    return pattern;
+}
+
+bool holds_pattern(const void* data, std::size_t elements, std::size_t element_size) {
+    const std::vector<unsigned char> pattern = missing_chunk_pattern(element_size);
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < elements; ++i)
+        if (std::memcmp(bytes + i * element_size, pattern.data(), element_size) == 0) return true;
+    return false;
+}
+
 // Chunked layout of `chunk` with the given compression and, last in the pipeline so that
-// it is the first check on reading, a Fletcher-32 checksum of each chunk.
-Handle chunked_properties(const std::vector<hsize_t>& chunk, int deflate_level,
+// it is the first check on reading, a Fletcher-32 checksum of each chunk. Numbers get
+// the missing-chunk fill value.
+Handle chunked_properties(hid_t type, const std::vector<hsize_t>& chunk, int deflate_level,
                           const std::string& file, const std::string& object) {
     Handle properties = own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, object,
                             "cannot make dataset properties");
@@ -111,6 +134,11 @@ Handle chunked_properties(const std::vector<hsize_t>& chunk, int deflate_level,
               "cannot set deflate compression");
     }
     check(H5Pset_fletcher32(p), file, object, "cannot set the checksum filter");
+    const H5T_class_t kind = H5Tget_class(type);
+    if (kind == H5T_INTEGER || kind == H5T_FLOAT) {
+        const std::vector<unsigned char> fill = missing_chunk_pattern(H5Tget_size(type));
+        check(H5Pset_fill_value(p, type, fill.data()), file, object, "cannot set the fill value");
+    }
     return properties;
 }
 
@@ -176,8 +204,10 @@ Group::Group(Handle handle, std::string file, std::string path)
 Group Group::create_file(const std::string& path) {
     Handle access =
         own(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "/", "cannot make file access properties");
-    // The 1.8 object headers and later carry checksums of their own: attributes and the
-    // file's structure are checked on reading as the datasets' contents are.
+    // The 1.8 format's object headers carry checksums of their own: attributes and the
+    // file's structure are checked on reading as the datasets' contents are. Not the 1.10
+    // format, whose checksummed chunk indexes come with a flag that makes the file of a
+    // killed run unreadable until cleared (h5clear).
     check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), path, "/",
           "cannot choose the file format");
     return Group(own(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
@@ -322,7 +352,7 @@ Dataset Dataset::create_rows(const Group& parent, const std::string& name, hid_t
         chunk.push_back(extent);
     }
     Handle space = simple_space(shape, max_shape, parent.file(), path);
-    Handle properties = chunked_properties(chunk, storage.deflate_level, parent.file(), path);
+    Handle properties = chunked_properties(type, chunk, storage.deflate_level, parent.file(), path);
     return Dataset(own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT,
                                   properties.get(), H5P_DEFAULT),
                        H5Dclose, parent.file(), path, "cannot create the dataset"),
@@ -342,7 +372,7 @@ void Dataset::write_array_raw(const Group& parent, const std::string& name,
     // A chunk cannot be empty: an array with no elements has nothing to check either.
     const bool empty = std::find(shape.begin(), shape.end(), hsize_t{0}) != shape.end();
     Handle properties = empty ? Handle(H5Pcopy(H5P_DATASET_CREATE_DEFAULT), H5Pclose)
-                              : chunked_properties(shape, 0, parent.file(), path);
+                              : chunked_properties(type, shape, 0, parent.file(), path);
     Dataset created(own(H5Dcreate2(parent.id(), name.c_str(), type, space.get(), H5P_DEFAULT,
                                    properties.get(), H5P_DEFAULT),
                         H5Dclose, parent.file(), path, "cannot create the dataset"),
@@ -355,7 +385,7 @@ void Dataset::write_text(const Group& parent, const std::string& name, const std
     Handle type = text_type(value.size(), parent.file(), path);
     const std::vector<hsize_t> one{1};
     Handle space = simple_space(one, one, parent.file(), path);
-    Handle properties = chunked_properties(one, 0, parent.file(), path);
+    Handle properties = chunked_properties(type.get(), one, 0, parent.file(), path);
     Handle dataset = own(H5Dcreate2(parent.id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
                                     properties.get(), H5P_DEFAULT),
                          H5Dclose, parent.file(), path, "cannot create the dataset");
@@ -441,6 +471,8 @@ void Dataset::read_raw(void* out, hsize_t first, hsize_t count, hid_t type) cons
     Handle memory_space = simple_space(memory_shape, memory_shape, file_, path_);
     check(H5Dread(handle_.get(), type, memory_space.get(), file_space.get(), H5P_DEFAULT, out),
           file_, path_, "cannot read rows");
+    if (holds_pattern(out, count * row_size(), H5Tget_size(type)))
+        fail("damaged: part of it is missing from the file's index");
 }
 
 } // namespace granclock::h5

@@ -1,0 +1,137 @@
+// Damaged run files: every dataset and the file's structure carry checksums, so damage is
+// reported with the dataset it hit, never read as data, and HDF5 itself prints nothing.
+#include "test_support.hpp"
+
+#include "granclock/errors.hpp"
+
+#include <hdf5.h>
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <random>
+
+using namespace granclock;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::string write_run(const test::ScratchFolder& folder, const std::string& name) {
+    const std::string path = folder.file(name);
+    const RunHeader header = test::make_header();
+    const std::size_t particles = header.species.size();
+    RunWriter writer = RunWriter::create(path, header);
+    for (int k = 0; k < 300; ++k)
+        writer.append_counts(test::make_counts(k));
+    FrameData frame;
+    frame.positions.assign(3 * particles, 1.5f);
+    for (int k = 0; k < 4; ++k) {
+        frame.time = k;
+        writer.append_frame(frame);
+    }
+    writer.write_checkpoint(test::make_state(particles, 299, 7));
+    writer.finish();
+    return path;
+}
+
+// Where the first chunk of a dataset lies in the file.
+haddr_t first_chunk_address(const std::string& path, const char* dataset) {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(file, dataset, H5P_DEFAULT);
+    const hid_t space = H5Dget_space(set);
+    haddr_t address = HADDR_UNDEF;
+    hsize_t size = 0;
+    H5Dget_chunk_info(set, space, 0, nullptr, nullptr, &address, &size);
+    H5Sclose(space);
+    H5Dclose(set);
+    H5Fclose(file);
+    return address;
+}
+
+void flip_bit(const std::string& path, std::uint64_t byte, int bit) {
+    std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekg(static_cast<std::streamoff>(byte));
+    char value = 0;
+    file.get(value);
+    value = static_cast<char>(value ^ (1 << bit));
+    file.seekp(static_cast<std::streamoff>(byte));
+    file.put(value);
+}
+
+// Everything a reader can give, as one comparable record.
+struct Contents {
+    std::string scene_text;
+    std::vector<double> count_times;
+    std::vector<int> left;
+    std::vector<float> frame;
+    std::vector<double> position;
+    std::string rng_state;
+    bool operator==(const Contents&) const = default;
+};
+
+Contents read_all(const std::string& path) {
+    const RunReader reader(path);
+    Contents c;
+    c.scene_text = reader.header().scene_text;
+    for (const Counts& counts : reader.counts()) {
+        c.count_times.push_back(counts.time);
+        c.left.insert(c.left.end(), counts.left.begin(), counts.left.end());
+    }
+    c.frame = reader.frame(reader.frame_count() - 1).positions;
+    const EngineState state = reader.checkpoint();
+    c.position = state.position;
+    c.rng_state = state.rng_state;
+    return c;
+}
+
+} // namespace
+
+TEST_CASE("a damaged dataset is named on reading, and HDF5 prints nothing", "[runfile]") {
+    const test::ScratchFolder folder;
+    const std::string path = write_run(folder, "run.h5");
+    const haddr_t chunk = first_chunk_address(path, "/counts/time");
+    REQUIRE(chunk != HADDR_UNDEF);
+    flip_bit(path, chunk + 17, 3);
+    const std::string printed = test::captured_stderr([&] {
+        const RunReader reader(path);
+        CHECK_THROWS_WITH(reader.counts(),
+                          Contains(path) && Contains("/counts/time") && Contains("damaged"));
+        CHECK_THROWS_AS(reader.counts(), RunError);
+    });
+    CHECK(printed.empty());
+}
+
+TEST_CASE("a bit flipped anywhere is detected or changes nothing that is read", "[runfile]") {
+    const test::ScratchFolder folder;
+    const std::string original = write_run(folder, "run.h5");
+    const Contents expected = read_all(original);
+    const auto size = std::filesystem::file_size(original);
+    std::mt19937_64 rng(2026);
+    int detected = 0, harmless = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const std::string copy = folder.file("flipped.h5");
+        std::filesystem::copy_file(original, copy,
+                                   std::filesystem::copy_options::overwrite_existing);
+        const std::uint64_t byte = rng() % size;
+        flip_bit(copy, byte, static_cast<int>(rng() % 8));
+        INFO("byte " << byte);
+        try {
+            const Contents read = read_all(copy);
+            CHECK(read.scene_text == expected.scene_text);
+            CHECK(read.count_times == expected.count_times);
+            CHECK(read.left == expected.left);
+            CHECK(read.frame == expected.frame);
+            CHECK(read.position == expected.position);
+            CHECK(read.rng_state == expected.rng_state);
+            ++harmless;
+        } catch (const RunError&) {
+            ++detected;
+        } catch (const InputError&) {
+            ++detected; // the file no longer opens as a run file
+        }
+    }
+    // Most bytes of the file are data or checked structure.
+    WARN("detected " << detected << ", harmless " << harmless);
+    CHECK(detected > 100);
+    CHECK(detected + harmless == 200);
+}
