@@ -64,6 +64,7 @@ void print_fixed_points(const std::vector<flux::FixedPoint>& fps) {
 }
 
 int integrate_command(const ModelArgs& a) {
+    if (!a.out.empty()) require_extension("--out", a.out, "the time series", {".h5", ".csv"});
     const Loaded l = load(a);
     const flux::FluxModel model(l.parameters);
     const auto run =

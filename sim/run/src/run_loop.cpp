@@ -22,6 +22,13 @@ void Schedule::advance() {
     ++index_;
 }
 
+void Schedule::advance_past(double t) {
+    if (interval_ <= 0) return;
+    index_ = std::max(index_ + 1, static_cast<long>(std::floor(t / interval_)) + 1);
+    while (next() <= t) // round-off of t / interval
+        ++index_;
+}
+
 LoopEnd run_loop(Trajectory& trajectory, std::span<Sampler* const> samplers, RunLog& log,
                  const LoopOptions& options) {
     for (Sampler* s : samplers)

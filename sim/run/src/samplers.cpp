@@ -25,8 +25,7 @@ void FrameSampler::capture(const Trajectory& trajectory, RunLog&) {
 
 void CheckpointSampler::capture(const Trajectory& trajectory, RunLog&) {
     writer_.write_checkpoint(sim_.checkpoint());
-    while (due_.next() <= trajectory.time())
-        due_.advance();
+    due_.advance_past(trajectory.time());
 }
 
 } // namespace granclock

@@ -59,6 +59,8 @@ class Schedule {
     Schedule(double interval, double start, bool include_start);
     double next() const;
     void advance();
+    // To the first sample time after t, in one step however many it passes.
+    void advance_past(double t);
 
   private:
     double interval_;
