@@ -64,6 +64,18 @@ TEST_CASE("a schedule starts at its start or just after it", "[run]") {
     CHECK(Schedule(0, 0, true).next() == kNoSample); // not asked for
 }
 
+TEST_CASE("a schedule advances past a time to the first sample after it", "[run]") {
+    Schedule fine(1e-6, 0, false);
+    fine.advance_past(50);
+    CHECK(fine.next() > 50);
+    CHECK(fine.next() <= 50 + 1e-6 * (1 + 1e-9));
+    Schedule coarse(20, 0, false);
+    coarse.advance_past(5); // already past 5: one step on, as advance() does
+    CHECK(coarse.next() == 40);
+    coarse.advance_past(60);
+    CHECK(coarse.next() == 80);
+}
+
 TEST_CASE("samplers are captured at their own times, in the order given", "[run]") {
     GridClock clock(50);
     std::vector<std::pair<char, double>> seen;

@@ -59,7 +59,8 @@ class Schedule {
     Schedule(double interval, double start, bool include_start);
     double next() const;
     void advance();
-    // To the first sample time after t, in one step however many it passes.
+    // One step on, or further to the first sample time after t: one call however many
+    // sample times it passes.
     void advance_past(double t);
 
   private:
