@@ -11,6 +11,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 
@@ -69,12 +70,38 @@ std::string run_path(const RunFlags& flags, const Scene& scene) {
     return "out/" + scene.name + ".h5";
 }
 
+// Keys that change what is drawn or guarded, not the run itself.
+bool changes_the_run(const std::string& key) {
+    for (const char* table : {"movie.", "stills.", "camera.", "colours.", "limits."})
+        if (key.starts_with(table)) return false;
+    return true;
+}
+
+// A run with --set overrides is named after them too (fig4-psi3-vb0.60+drive.vb=0.37), so
+// that its run file and media never overwrite the scene's own; a --set name wins.
+std::string run_name(const std::string& name, const std::vector<std::string>& sets) {
+    std::string full = name;
+    for (const std::string& set : sets) {
+        const std::string key = set.substr(0, set.find('='));
+        if (key == "name") return name;
+        if (!changes_the_run(key)) continue;
+        std::string part = set;
+        for (char& c : part)
+            if (!std::isalnum(static_cast<unsigned char>(c)) &&
+                std::string("._+-=").find(c) == std::string::npos)
+                c = '_';
+        full += "+" + part;
+    }
+    return full;
+}
+
 Run prepare_new(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>& media) {
     SceneReader reader = flags.scene.empty()
                              ? SceneReader(default_scene_text(), "<embedded>", flags.sets)
                              : SceneReader::from_file(flags.scene, flags.sets);
     RunHeader header;
     header.scene = read_scene(reader);
+    header.scene.name = run_name(header.scene.name, flags.sets);
     media = make_run_media(reader, header.scene, flags.media);
     reader.finish();
     header.program_version = GRANCLOCK_VERSION;
@@ -155,6 +182,12 @@ void register_run(CLI::App& app, Command& chosen) {
                     "continue a stopped or killed run from its last checkpoint");
     run->add_option("--movie", flags->media.movie_file,
                     "also film the run into this file (.mp4, .webm, .mkv)");
+    run->add_option("--codec", flags->media.codec,
+                    "movie encoder: libx264, libsvtav1, libvpx-vp9 or ffv1 (default: by the "
+                    "movie file's extension, .mp4 libx264, .webm libvpx-vp9, .mkv ffv1)");
+    run->add_flag("--no-movie", flags->media.no_movie, "no movie, even if the scene has [movie]");
+    run->add_flag("--no-stills", flags->media.no_stills,
+                  "no stills, even if the scene has [stills]");
     run->add_flag("--quiet", flags->quiet, "no progress line");
     run->callback([&chosen, flags] { chosen = [flags] { return run_with(*flags); }; });
 }

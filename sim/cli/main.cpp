@@ -2,9 +2,27 @@
 #include "commands.hpp"
 
 #include "granclock/errors.hpp"
+#include "granclock/nearest_word.hpp"
+
+#include <algorithm>
 
 #include <cstdio>
 #include <exception>
+
+namespace {
+
+// "; did you mean run?" when the first word is a near miss of a subcommand.
+std::string suggestion(const CLI::App& app, int argc, char** argv) {
+    if (argc < 2 || argv[1][0] == '-') return "";
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({}))
+        names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) != names.end()) return "";
+    const auto nearest = granclock::nearest_word(argv[1], names);
+    return nearest ? "; did you mean " + *nearest + "?" : "";
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     using namespace granclock;
@@ -32,7 +50,8 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         // One line, as every other bad input gets.
-        std::fprintf(stderr, "granclock: error: %s (see granclock --help)\n", e.what());
+        std::fprintf(stderr, "granclock: error: %s%s (see granclock --help)\n", e.what(),
+                     suggestion(app, argc, argv).c_str());
         return 2;
     }
     try {

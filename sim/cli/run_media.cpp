@@ -7,7 +7,9 @@ namespace granclock::cli {
 
 std::vector<std::unique_ptr<Sampler>> make_run_media(SceneReader& reader, const Scene& scene,
                                                      const MediaFlags& flags) {
-    return picture_samplers(reader, scene, PictureRequest{flags.movie_file});
+    return picture_samplers(
+        reader, scene,
+        PictureRequest{flags.movie_file, flags.codec, flags.no_movie, flags.no_stills});
 }
 
 } // namespace granclock::cli

@@ -13,6 +13,9 @@ namespace granclock::cli {
 
 struct MediaFlags {
     std::string movie_file; // --movie: ask for a movie even if the scene does not
+    std::string codec;      // --codec: the movie's encoder (default: by the file's extension)
+    bool no_movie = false;  // --no-movie, --no-stills: switch the scene's tables off
+    bool no_stills = false;
 };
 
 // Reads [movie], [stills], [camera] and [colours] from the scene. Creates no GL

@@ -6,13 +6,23 @@ namespace granclock::cli {
 
 std::vector<std::unique_ptr<Sampler>> make_run_media(SceneReader& reader, const Scene&,
                                                      const MediaFlags& flags) {
-    if (!flags.movie_file.empty())
-        throw InputError("--movie: this granclock was built without rendering "
+    if (!flags.movie_file.empty() || !flags.codec.empty())
+        throw InputError(std::string(flags.codec.empty() ? "--movie" : "--codec") +
+                         ": this granclock was built without rendering "
                          "(GRANCLOCK_WITH_RENDER=OFF)");
-    for (const char* table : {"movie", "stills", "camera", "colours"})
+    // Tables switched off by --no-movie and --no-stills are let through, unread.
+    const auto switched_off = [&](const std::string& table) {
+        return (table == "movie" && flags.no_movie) || (table == "stills" && flags.no_stills);
+    };
+    for (const char* table : {"movie", "stills", "camera", "colours"}) {
+        if (switched_off(table)) {
+            reader.skip(table);
+            continue;
+        }
         if (reader.has(table))
             throw reader.error(table, "this granclock was built without rendering "
                                       "(GRANCLOCK_WITH_RENDER=OFF); remove the table");
+    }
     return {};
 }
 

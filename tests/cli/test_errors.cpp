@@ -85,3 +85,29 @@ TEST_CASE("granclock --help lists every subcommand", "[cli]") {
         CHECK(r.out.find(std::string("\n  ") + command + " ") != std::string::npos);
     }
 }
+
+TEST_CASE("a mistyped subcommand or key gets the nearest one suggested", "[cli]") {
+    CHECK(run_granclock("rnu").err.find("did you mean run?") != std::string::npos);
+    const Result key = run_granclock("run '" + ci_scene() + "' --set drive.vbb=0.5");
+    require_one_line_error(key, "drive.vbb");
+    CHECK(key.err.find("did you mean drive.vb?") != std::string::npos);
+    CHECK(run_granclock("xyzzy").err.find("did you mean") == std::string::npos);
+}
+
+TEST_CASE("a run with --set overrides is named after them, not over the scene's run", "[cli]") {
+    const std::string folder = in_scratch("named");
+    std::filesystem::create_directories(folder);
+    const std::string run = "cd '" + folder + "' && ";
+    const auto ran = [&](const std::string& sets) {
+        const Result r = run_granclock("run '" + ci_scene() + "' --quiet " + sets, run);
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        return r.out;
+    };
+    CHECK(ran("").find("wrote out/ci-small.h5") != std::string::npos);
+    CHECK(ran("--set drive.vb=0.37 --set movie.width=640")
+              .find("wrote out/ci-small+drive.vb=0.37.h5") != std::string::npos);
+    CHECK(ran("--set drive.vb=0.37 --set 'name=\"mine\"'").find("wrote out/mine.h5") !=
+          std::string::npos);
+    CHECK(std::filesystem::exists(folder + "/out/ci-small.h5"));
+}

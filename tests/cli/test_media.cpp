@@ -105,3 +105,37 @@ TEST_CASE("granclock plot writes the figures of a run and of the model", "[cli]"
     CHECK(first_bytes(series, 5) == "<?xml");
     CHECK(read_file(series).find("<svg") != std::string::npos);
 }
+
+TEST_CASE("a movie's codec follows its file's extension unless --codec names one", "[cli]") {
+    const std::string small = " --set movie.width=320 --set movie.height=240 --set "
+                              "movie.frame_interval=50 --out '" +
+                              in_scratch("codec.h5") + "'";
+    const auto codec_of = [&](const std::string& file, const std::string& flags) {
+        const Result r = run_granclock("run '" + ci_scene() + "' --quiet" + small + " --movie '" +
+                                       in_scratch(file) + "'" + flags);
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        CHECK(r.out.find(file) != std::string::npos); // it says what it wrote
+        return read_movie(in_scratch(file)).codec;
+    };
+    CHECK(codec_of("movie.mp4", "") == "h264");
+    CHECK(codec_of("movie.webm", "") == "vp9");
+    CHECK(codec_of("movie.mkv", "") == "ffv1");
+    CHECK(codec_of("chosen.mkv", " --codec libx264") == "h264");
+}
+
+TEST_CASE("a scene's movie and stills are switched off by --no-movie and --no-stills", "[cli]") {
+    const std::string media = in_scratch("switched");
+    const std::string sets = " --set 'stills.times=[10]' --set 'stills.folder=\"" + media +
+                             "\"' --set 'movie.file=\"" + media +
+                             "/m.mp4\"' --set movie.width=320" + " --set movie.height=240 --out '" +
+                             in_scratch("switched.h5") + "'";
+    const Result off =
+        run_granclock("run '" + ci_scene() + "' --quiet --no-movie --no-stills" + sets);
+    INFO(off.err);
+    REQUIRE(off.exit_code == 0);
+    CHECK_FALSE(std::filesystem::exists(media));
+    REQUIRE(run_granclock("run '" + ci_scene() + "' --quiet" + sets).exit_code == 0);
+    CHECK(std::filesystem::exists(media + "/m.mp4"));
+    CHECK(std::filesystem::exists(media + "/ci-small_t10.png"));
+}

@@ -57,6 +57,7 @@ void StillsSampler::capture(const Trajectory& trajectory, RunLog&) {
 std::vector<std::unique_ptr<Sampler>> picture_samplers(SceneReader& reader, const Scene& scene,
                                                        const PictureRequest& request) {
     render::Stills stills = render::read_stills(reader);
+    if (request.no_stills) stills.times.clear();
     if (!stills.times.empty() && stills.times.back() > scene.outputs.duration) {
         char message[128];
         std::snprintf(message, sizeof message,
@@ -65,12 +66,16 @@ std::vector<std::unique_ptr<Sampler>> picture_samplers(SceneReader& reader, cons
         throw reader.error("stills.times", message);
     }
     MovieSettings movie = read_movie_settings(reader, "media/" + scene.name + ".mp4");
-    if (!request.movie_file.empty()) {
+    if (request.no_movie && !request.movie_file.empty())
+        throw InputError("--no-movie: give it or --movie " + request.movie_file + ", not both");
+    if (!request.movie_file.empty() || !request.codec.empty()) {
         MovieOverrides overrides;
-        overrides.file = request.movie_file;
+        if (!request.movie_file.empty()) overrides.file = request.movie_file;
+        if (!request.codec.empty()) overrides.codec = request.codec;
         apply_overrides(movie, overrides);
-        movie.enabled = true;
+        movie.enabled = movie.enabled || !request.movie_file.empty();
     }
+    if (request.no_movie) movie.enabled = false;
     std::vector<std::unique_ptr<Sampler>> samplers;
     if (movie.enabled)
         samplers.push_back(std::make_unique<MovieSampler>(movie, stills.options, scene));

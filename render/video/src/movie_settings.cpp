@@ -126,6 +126,17 @@ std::optional<SettingsProblem> check_picture(const CodecInfo& codec, const Encod
 
 } // namespace
 
+std::string codec_for_file(const std::string& path) {
+    // What a user of each container expects: H.264 plays everywhere, VP9 is the web's
+    // open codec, Matroska is where lossless archives go.
+    static const std::pair<const char*, const char*> kByExtension[] = {
+        {".mp4", "libx264"}, {".webm", "libvpx-vp9"}, {".mkv", "ffv1"}};
+    const std::string extension = std::filesystem::path(path).extension().string();
+    for (const auto& [ending, codec] : kByExtension)
+        if (extension == ending) return codec;
+    return EncoderSettings{}.codec;
+}
+
 std::vector<std::string> known_codecs() {
     std::vector<std::string> names;
     for (const auto& info : codec_table())
@@ -156,7 +167,8 @@ MovieSettings read_movie_settings(SceneReader& r, const std::string& default_fil
     m.enabled = r.has("movie");
     m.file = r.text("movie.file", default_file);
     EncoderSettings& e = m.encoder;
-    e.codec = r.text("movie.codec", e.codec, known_codecs());
+    m.codec_from_file = !r.has("movie.codec");
+    e.codec = r.text("movie.codec", codec_for_file(m.file), known_codecs());
     e.crf = static_cast<int>(r.integer("movie.crf", e.crf, -1, 63));
     e.preset = r.text("movie.preset", e.preset);
     e.fps = r.number("movie.fps", e.fps, {0.0, 1000.0, true, false});
@@ -176,7 +188,9 @@ void apply_overrides(MovieSettings& m, const MovieOverrides& o) {
         if (value) field = *value;
     };
     take(m.file, o.file);
+    if (o.file && !o.codec && m.codec_from_file) m.encoder.codec = codec_for_file(m.file);
     take(m.encoder.codec, o.codec);
+    if (o.codec) m.codec_from_file = false;
     take(m.encoder.preset, o.preset);
     take(m.encoder.crf, o.crf);
     take(m.encoder.width, o.width);

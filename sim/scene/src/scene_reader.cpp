@@ -1,5 +1,7 @@
 #include "granclock/scene_reader.hpp"
 
+#include "granclock/nearest_word.hpp"
+
 #include <toml++/toml.h>
 
 #include <cmath>
@@ -239,7 +241,10 @@ void SceneReader::finish() const {
         if (impl_->read_keys.count(key) != 0) continue;
         const std::string top = key.substr(0, key.find('.'));
         if (impl_->skipped_tables.count(top) != 0) continue;
-        throw error(key, "unknown key (see docs/scene-keys.md for the keys a scene may set)");
+        const std::vector<std::string> known(impl_->read_keys.begin(), impl_->read_keys.end());
+        const auto nearest = nearest_word(key, known);
+        throw error(key, "unknown key" + (nearest ? "; did you mean " + *nearest + "?" : "") +
+                             " (see docs/scene-keys.md for the keys a scene may set)");
     }
 }
 

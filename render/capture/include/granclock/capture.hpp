@@ -53,6 +53,9 @@ class StillsSampler final : public Sampler {
 
 struct PictureRequest {
     std::string movie_file; // --movie: a movie even if the scene asks for none
+    std::string codec;      // --codec: the movie's encoder; empty: the scene's, or the file's
+    bool no_movie = false;  // --no-movie: none, whatever the scene asks
+    bool no_stills = false; // --no-stills: none, whatever the scene asks
 };
 
 // The samplers of a scene's [movie] and [stills] tables (and [camera], [colours]). Makes

@@ -31,6 +31,9 @@ struct EncoderSettings {
 };
 
 std::vector<std::string> known_codecs();
+// The codec a movie file gets unless one is named: .mp4 libx264, .webm libvpx-vp9,
+// .mkv ffv1 (lossless).
+std::string codec_for_file(const std::string& path);
 // The CRF used when EncoderSettings::crf is -1 (x264 20, svtav1 35, vp9 32; ffv1 none).
 int default_crf(const std::string& codec);
 std::string default_preset(const std::string& codec);
@@ -49,9 +52,10 @@ struct MovieSettings {
     bool enabled = false; // the scene has a [movie] table
     std::string file;     // output path; the extension picks the container
     EncoderSettings encoder;
-    double frame_interval = 1; // simulated time between movie frames, sqrt(r1/g)
-    double plot_window = 0;    // time span of the count plot; 0: the whole run
-    bool orbit_panel = false;  // add the n_{1r}-n_{2r} orbit under the count plot
+    bool codec_from_file = true; // no movie.codec: a new file name picks the codec again
+    double frame_interval = 1;   // simulated time between movie frames, sqrt(r1/g)
+    double plot_window = 0;      // time span of the count plot; 0: the whole run
+    bool orbit_panel = false;    // add the n_{1r}-n_{2r} orbit under the count plot
 };
 
 // Reads movie.file (default `default_file`), movie.codec, movie.crf, movie.preset,
