@@ -9,6 +9,14 @@
 
 namespace granclock::detail {
 
+// Where and when a sphere hits the floor: local time, its centre's z, radius and mass.
+struct FloorHit {
+    double now;
+    double z;
+    double radius;
+    double mass;
+};
+
 class FloorDrive {
   public:
     virtual ~FloorDrive() = default;
@@ -24,9 +32,9 @@ class FloorDrive {
     virtual double contact(const Motion& m, double r, double /*now*/, double /*horizon*/) const {
         return time_to_fall_to(m.p[2], m.v[2], m.g, r);
     }
-    // Rule: the velocity after the hit of a sphere of `mass`, for the restitution `e` the
-    // TC model allows; returns the coefficient it applied (1 where none applies).
-    virtual double collide(Vec3& v, double e, double mass, std::mt19937_64& rng) const = 0;
+    // Rule: the velocity after the hit, for the restitution `e` the TC model allows;
+    // returns the coefficient it applied (1 where none applies).
+    virtual double collide(Vec3& v, double e, const FloorHit& hit, std::mt19937_64& rng) const = 0;
 };
 
 // The rule of a floor moving up at speed u when hit: v' = (1 + e) u - e v.
@@ -40,6 +48,10 @@ inline double moving_floor_bounce(Vec3& v, double e, double u) {
 inline std::pair<std::string, std::string> no_system_check(const System&) {
     return {};
 }
+// The floor at the top of its stroke must leave room for the largest sphere below the
+// ceiling; `key` names the scene key that sets the stroke.
+std::pair<std::string, std::string> check_stroke_below_ceiling(const System& s, double stroke,
+                                                               std::string_view key);
 template <class Floor>
 std::unique_ptr<FloorDrive> make_floor(const System& system) {
     return std::make_unique<Floor>(system);
@@ -49,5 +61,6 @@ std::unique_ptr<FloorDrive> make_floor(const System& system) {
 extern const DriveInfo kZeroAmplitudeDrive;
 extern const DriveInfo kSawToothDrive;
 extern const DriveInfo kThermalDrive;
+extern const DriveInfo kSinusoidalDrive;
 
 } // namespace granclock::detail

@@ -109,6 +109,8 @@ struct Simulator::Impl {
 
     CollisionObserver observer = nullptr;
     void* observer_user = nullptr;
+    HoleCrossingObserver crossing_observer = nullptr;
+    void* crossing_user = nullptr;
 
     // Collapse guard.
     static constexpr std::uint64_t kCollapseWindow = 1u << 22; // events between checks
@@ -422,7 +424,7 @@ struct Simulator::Impl {
         const Vec3 n = geometry.normal(part, a.x);
         double e = elastic_by_tc(i) ? 1.0 : system.restitution.wall;
         if (part == WallPart::Floor) {
-            e = floor->collide(a.v, e, mass(i), rng);
+            e = floor->collide(a.v, e, {now, a.x[2], radius(i), mass(i)}, rng);
         } else {
             const double vn = dot(a.v, n);
             if (vn < 0)
@@ -475,9 +477,20 @@ struct Simulator::Impl {
 
     void cross_cell(int i, CellFace face) {
         auto ic = cell_coords(particles[i].cell);
+        if (axis_of(face) == 0) notify_if_through_hole(i, ic[0], upward(face));
         ic[axis_of(face)] += upward(face) ? 1 : -1;
         cell_remove(i);
         cell_insert(i, cell_index(ic[0], ic[1], ic[2]));
+    }
+
+    // The divider lies on the boundary between the two middle columns of cells, so a
+    // crossing of that boundary is a passage through the hole.
+    void notify_if_through_hole(int i, int column, bool rightwards) {
+        if (!crossing_observer) return;
+        const int last_left = cells[0] / 2 - 1;
+        if (column != (rightwards ? last_left : last_left + 1)) return;
+        crossing_observer({origin + now, particles[i].species, rightwards ? kLeftSide : kRightSide},
+                          crossing_user);
     }
 
     void process_until(double t_local) {
@@ -718,6 +731,11 @@ EngineState Simulator::checkpoint() const {
 void Simulator::set_collision_observer(CollisionObserver observer, void* user) {
     impl_->observer = observer;
     impl_->observer_user = user;
+}
+
+void Simulator::set_hole_crossing_observer(HoleCrossingObserver observer, void* user) {
+    impl_->crossing_observer = observer;
+    impl_->crossing_user = user;
 }
 
 } // namespace granclock

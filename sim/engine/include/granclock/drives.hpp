@@ -33,6 +33,9 @@ struct DriveInfo {
     // offending key and a message, or an empty key when the drive is fine.
     std::pair<std::string, std::string> (*check)(const System& system);
     std::unique_ptr<detail::FloorDrive> (*make)(const System& system);
+    // Keys that fix others (the sinusoid's drive.frequency fixes drive.vb): called once
+    // the keys are read, so that every stored key agrees; null when none do.
+    void (*derive)(Drive& drive);
 };
 
 // Every drive, in the order the docs list them.

@@ -74,6 +74,11 @@ class Simulator {
     using CollisionObserver = void (*)(const CollisionRecord&, void* user);
     void set_collision_observer(CollisionObserver observer, void* user);
 
+    // Called at each passage of a centre through the hole, in time order (run files
+    // store them); null by default.
+    using HoleCrossingObserver = void (*)(const HoleCrossing&, void* user);
+    void set_hole_crossing_observer(HoleCrossingObserver observer, void* user);
+
   private:
     struct Impl;
     explicit Simulator(std::unique_ptr<Impl> impl);

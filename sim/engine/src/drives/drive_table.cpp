@@ -6,13 +6,25 @@
 namespace granclock {
 namespace {
 
-constexpr std::array<const DriveInfo*, 3> kDrives{
+constexpr std::array<const DriveInfo*, 4> kDrives{
     &detail::kZeroAmplitudeDrive,
     &detail::kSawToothDrive,
     &detail::kThermalDrive,
+    &detail::kSinusoidalDrive,
 };
 
 } // namespace
+
+namespace detail {
+std::pair<std::string, std::string> check_stroke_below_ceiling(const System& s, double stroke,
+                                                               std::string_view key) {
+    const double room = s.container.height - 2 * s.max_radius();
+    if (stroke < room) return {};
+    return {std::string(key), "the stroke " + std::to_string(stroke) +
+                                  " leaves no room below the ceiling; it must be below " +
+                                  std::to_string(room)};
+}
+} // namespace detail
 
 std::span<const DriveInfo* const> drive_catalog() {
     return kDrives;

@@ -37,7 +37,7 @@ class SawToothFloor final : public FloorDrive {
         return kNever;
     }
 
-    double collide(Vec3& v, double e, double, std::mt19937_64&) const override {
+    double collide(Vec3& v, double e, const FloorHit&, std::mt19937_64&) const override {
         return moving_floor_bounce(v, e, speed_);
     }
 
@@ -53,19 +53,14 @@ constexpr DriveParameter kParameters[] = {
     {"drive.amplitude", &Drive::amplitude, 0.1, false},
 };
 
-// The floor at its top must leave room for the largest sphere below the ceiling.
 std::pair<std::string, std::string> check_stroke(const System& s) {
-    const double room = s.container.height - 2 * s.max_radius();
-    if (s.drive.amplitude < room) return {};
-    return {"drive.amplitude", "the stroke " + std::to_string(s.drive.amplitude) +
-                                   " leaves no room below the ceiling; it must be below " +
-                                   std::to_string(room)};
+    return check_stroke_below_ceiling(s, s.drive.amplitude, "drive.amplitude");
 }
 
 } // namespace
 
 const DriveInfo kSawToothDrive{
-    DriveKind::SawTooth, "saw-tooth", kParameters, check_stroke, make_floor<SawToothFloor>,
+    DriveKind::SawTooth, "saw-tooth", kParameters, check_stroke, make_floor<SawToothFloor>, nullptr,
 };
 
 } // namespace granclock::detail

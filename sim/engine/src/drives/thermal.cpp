@@ -12,8 +12,8 @@ class ThermalFloor final : public FloorDrive {
   public:
     explicit ThermalFloor(const System& s) : temperature_(s.drive.temperature) {}
     // Flux-weighted normal speed, Gaussian tangential components.
-    double collide(Vec3& v, double, double mass, std::mt19937_64& rng) const override {
-        const double spread = std::sqrt(temperature_ / mass);
+    double collide(Vec3& v, double, const FloorHit& hit, std::mt19937_64& rng) const override {
+        const double spread = std::sqrt(temperature_ / hit.mass);
         v[0] = spread * standard_normal(rng);
         v[1] = spread * standard_normal(rng);
         v[2] = spread * std::sqrt(-2.0 * std::log(1.0 - uniform01(rng)));
@@ -32,7 +32,7 @@ constexpr DriveParameter kParameters[] = {
 } // namespace
 
 const DriveInfo kThermalDrive{
-    DriveKind::Thermal, "thermal", kParameters, no_system_check, make_floor<ThermalFloor>,
+    DriveKind::Thermal, "thermal", kParameters, no_system_check, make_floor<ThermalFloor>, nullptr,
 };
 
 } // namespace granclock::detail

@@ -8,7 +8,7 @@ namespace {
 class ZeroAmplitudeFloor final : public FloorDrive {
   public:
     explicit ZeroAmplitudeFloor(const System& s) : speed_(s.drive.floor_speed()) {}
-    double collide(Vec3& v, double e, double, std::mt19937_64&) const override {
+    double collide(Vec3& v, double e, const FloorHit&, std::mt19937_64&) const override {
         return moving_floor_bounce(v, e, speed_);
     }
 
@@ -25,7 +25,7 @@ constexpr DriveParameter kParameters[] = {
 
 const DriveInfo kZeroAmplitudeDrive{
     DriveKind::ZeroAmplitude,       "zero-amplitude", kParameters, no_system_check,
-    make_floor<ZeroAmplitudeFloor>,
+    make_floor<ZeroAmplitudeFloor>, nullptr,
 };
 
 } // namespace granclock::detail

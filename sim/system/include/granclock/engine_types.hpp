@@ -63,6 +63,16 @@ struct Counts {
     std::array<int, 2> right{}; // N_{1,r}, N_{2,r}
 };
 
+// Compartment indices: left is centre x < divider (as in Counts), right the rest.
+inline constexpr std::uint8_t kLeftSide = 0, kRightSide = 1;
+
+// A sphere's centre passing the divider's plane, which it can do only through the hole.
+struct HoleCrossing {
+    double time = 0;
+    std::uint8_t species = 0; // kSmall or kLarge
+    std::uint8_t from = 0;    // the compartment it left: kLeftSide or kRightSide
+};
+
 struct Energy {
     double time = 0;
     double kinetic = 0;

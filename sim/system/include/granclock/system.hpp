@@ -42,12 +42,14 @@ enum class DriveKind {
     ZeroAmplitude, // floor fixed at z = 0, every hit gives the saw-tooth kick (default)
     SawTooth,      // floor rises at v_b from 0 to A, then drops back at once
     Thermal,       // floor at z = 0 re-emits from a wall Maxwellian at temperature T
+    Sinusoidal,    // floor at A (1 - cos omega t), peak speed A omega = v_b
 };
 
 struct Drive {
     DriveKind kind = DriveKind::ZeroAmplitude;
     double vb = 0.72;         // paper's V_b in units of sqrt(4 g r1)
-    double amplitude = 0.0;   // saw-tooth amplitude A (SawTooth only)
+    double amplitude = 0.0;   // amplitude A (SawTooth: the stroke; Sinusoidal: half of it)
+    double frequency = 0.0;   // cycles per unit time (Sinusoidal only); 0: set by vb
     double temperature = 1.0; // wall temperature k_B T in m1 g r1 (Thermal only)
 
     double floor_speed() const { return 2.0 * vb; } // v_b in simulation units
