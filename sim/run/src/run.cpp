@@ -36,6 +36,13 @@ struct Run::Impl {
         return own;
     }
 
+    // Every passage through the hole goes to the run file as it happens.
+    void record_crossings() {
+        sim->set_hole_crossing_observer(
+            [](const HoleCrossing& c, void* w) { static_cast<RunWriter*>(w)->append_crossing(c); },
+            &*writer);
+    }
+
     void save_checkpoint() {
         writer->write_checkpoint(sim->checkpoint());
         checkpoint_time = sim->time();
@@ -55,6 +62,7 @@ Run Run::create(RunHeader header, const std::string& path) {
     impl->header = std::move(header);
     impl->path = path;
     impl->writer.emplace(RunWriter::create(path, impl->header));
+    impl->record_crossings();
     return Run(std::move(impl));
 }
 
@@ -76,6 +84,7 @@ Run Run::resume(const std::string& path) {
     impl->resumed = true;
     impl->checkpoint_time = state.time;
     impl->writer.emplace(RunWriter::resume(path));
+    impl->record_crossings();
     return Run(std::move(impl));
 }
 

@@ -194,6 +194,14 @@ Series::Spec Series::frames_spec(hsize_t particles) {
              {"positions", H5T_NATIVE_FLOAT, {particles, 3}, one_frame_per_chunk}}};
 }
 
+Series::Spec Series::crossings_spec() {
+    const h5::RowStorage storage{4096, 0};
+    return {"crossings",
+            {{"time", H5T_NATIVE_DOUBLE, {}, storage},
+             {"species", H5T_NATIVE_UINT8, {}, storage},
+             {"from", H5T_NATIVE_UINT8, {}, storage}}};
+}
+
 Series Series::create(const h5::Group& root, const Spec& spec) {
     const h5::Group group = root.create_group(spec.group);
     std::vector<h5::Dataset> columns;

@@ -12,7 +12,8 @@ inline constexpr const char* kFormat = "granclock-run";
 // The layout's version, major.minor (docs/runfile.md): a reader reads every minor of its
 // major, older and newer, since a minor only adds what older readers may ignore.
 inline constexpr std::int64_t kFormatMajor = 1;
-inline constexpr std::int64_t kFormatMinor = 0;
+// 1.1 added /crossings.
+inline constexpr std::int64_t kFormatMinor = 1;
 
 // Opens a file and checks that it is a granclock run file this version reads; throws
 // InputError naming the file otherwise.
@@ -43,6 +44,7 @@ class Series {
     static Spec counts_spec();
     static Spec energy_spec();
     static Spec frames_spec(hsize_t particles);
+    static Spec crossings_spec();
 
     static Series create(const h5::Group& root, const Spec& spec);
     static Series open(const h5::Group& root, const Spec& spec);
@@ -63,6 +65,7 @@ class Series {
 enum CountColumn : std::size_t { kCountTime, kCountLeft, kCountRight };
 enum EnergyColumn : std::size_t { kEnergyTime, kEnergyKinetic, kEnergyPotential };
 enum FrameColumn : std::size_t { kFrameTime, kFrameFloor, kFramePositions };
+enum CrossingColumn : std::size_t { kCrossingTime, kCrossingSpecies, kCrossingFrom };
 
 bool has_checkpoint(const h5::Group& root);
 double checkpoint_time(const h5::Group& root);

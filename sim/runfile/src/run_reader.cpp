@@ -4,6 +4,7 @@
 #include "run_layout.hpp"
 
 #include <filesystem>
+#include <optional>
 
 namespace granclock {
 using runfile::Series;
@@ -14,6 +15,7 @@ struct RunReader::Impl {
     Series counts;
     Series energy;
     Series frames;
+    std::optional<Series> crossings; // none in files of format 1.0
 
     const std::string& file() const { return root.file(); }
 };
@@ -36,8 +38,12 @@ RunReader::RunReader(const std::string& path) {
     Series counts = Series::open(root, Series::counts_spec());
     Series energy = Series::open(root, Series::energy_spec());
     Series frames = Series::open(root, Series::frames_spec(header.species.size()));
-    impl_ = std::make_unique<Impl>(Impl{std::move(root), std::move(header), std::move(counts),
-                                        std::move(energy), std::move(frames)});
+    std::optional<Series> crossings;
+    if (root.contains(Series::crossings_spec().group))
+        crossings.emplace(Series::open(root, Series::crossings_spec()));
+    impl_ =
+        std::make_unique<Impl>(Impl{std::move(root), std::move(header), std::move(counts),
+                                    std::move(energy), std::move(frames), std::move(crossings)});
 }
 
 RunReader::RunReader(RunReader&&) noexcept = default;
@@ -110,6 +116,24 @@ EngineState RunReader::checkpoint() const {
     if (!runfile::has_checkpoint(impl_->root))
         throw InputError(impl_->file() + ": the run file holds no checkpoint");
     return runfile::read_checkpoint(impl_->root);
+}
+
+bool RunReader::has_crossings() const {
+    return impl_->crossings.has_value();
+}
+
+std::vector<HoleCrossing> RunReader::crossings() const {
+    if (!impl_->crossings) return {};
+    h5::QuietErrors quiet;
+    const Series& series = *impl_->crossings;
+    const hsize_t n = series.samples();
+    const auto time = series.column(runfile::kCrossingTime).read<double>(0, n);
+    const auto species = series.column(runfile::kCrossingSpecies).read<std::uint8_t>(0, n);
+    const auto from = series.column(runfile::kCrossingFrom).read<std::uint8_t>(0, n);
+    std::vector<HoleCrossing> crossings(n);
+    for (std::size_t i = 0; i < n; ++i)
+        crossings[i] = {time[i], species[i], from[i]};
+    return crossings;
 }
 
 } // namespace granclock

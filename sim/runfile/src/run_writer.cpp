@@ -28,6 +28,7 @@ struct RunWriter::Impl {
         Series counts;
         Series energy;
         Series frames;
+        std::optional<Series> crossings; // absent in a resumed file of format 1.0
     };
 
     Impl(RunHeader run_header, const std::string& path)
@@ -39,9 +40,11 @@ struct RunWriter::Impl {
     OpenFile& open_file();
     void flush_counts();
     void flush_energy();
+    void flush_crossings();
     void flush_pending() {
         flush_counts();
         flush_energy();
+        flush_crossings();
     }
     std::size_t particles() const { return header.species.size(); }
 
@@ -51,6 +54,7 @@ struct RunWriter::Impl {
     std::optional<OpenFile> file;
     std::vector<Counts> pending_counts;
     std::vector<Energy> pending_energy;
+    std::vector<HoleCrossing> pending_crossings;
 };
 
 RunWriter::Impl::~Impl() {
@@ -109,6 +113,26 @@ void RunWriter::Impl::flush_energy() {
     pending_energy.clear();
 }
 
+void RunWriter::Impl::flush_crossings() {
+    if (pending_crossings.empty()) return;
+    const std::size_t n = pending_crossings.size();
+    std::vector<double> time;
+    std::vector<std::uint8_t> species, from;
+    time.reserve(n);
+    species.reserve(n);
+    from.reserve(n);
+    for (const HoleCrossing& c : pending_crossings) {
+        time.push_back(c.time);
+        species.push_back(c.species);
+        from.push_back(c.from);
+    }
+    Series& crossings = *open_file().crossings;
+    crossings.column(runfile::kCrossingTime).append(time.data(), n);
+    crossings.column(runfile::kCrossingSpecies).append(species.data(), n);
+    crossings.column(runfile::kCrossingFrom).append(from.data(), n);
+    pending_crossings.clear();
+}
+
 RunWriter::RunWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 RunWriter::RunWriter(RunWriter&&) noexcept = default;
 RunWriter& RunWriter::operator=(RunWriter&&) noexcept = default;
@@ -124,9 +148,10 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
         Series counts = Series::create(root, Series::counts_spec());
         Series energy = Series::create(root, Series::energy_spec());
         Series frames = Series::create(root, Series::frames_spec(impl->particles()));
+        Series crossings = Series::create(root, Series::crossings_spec());
         root.flush_file();
         impl->file.emplace(Impl::OpenFile{std::move(root), std::move(counts), std::move(energy),
-                                          std::move(frames)});
+                                          std::move(frames), std::move(crossings)});
     } catch (...) {
         discard_file(impl->partial_file); // nothing worth keeping was written yet
         throw;
@@ -161,11 +186,15 @@ RunWriter RunWriter::resume(const std::string& path) {
     Series counts = Series::open(root, Series::counts_spec());
     Series energy = Series::open(root, Series::energy_spec());
     Series frames = Series::open(root, Series::frames_spec(impl->particles()));
+    std::optional<Series> crossings;
+    if (root.contains(Series::crossings_spec().group))
+        crossings.emplace(Series::open(root, Series::crossings_spec()));
     for (Series* series : {&counts, &energy, &frames})
         series->truncate_after(resumed_at);
+    if (crossings) crossings->truncate_after(resumed_at);
     root.flush_file();
-    impl->file.emplace(
-        Impl::OpenFile{std::move(root), std::move(counts), std::move(energy), std::move(frames)});
+    impl->file.emplace(Impl::OpenFile{std::move(root), std::move(counts), std::move(energy),
+                                      std::move(frames), std::move(crossings)});
     return RunWriter(std::move(impl));
 }
 
@@ -183,6 +212,14 @@ void RunWriter::append_energy(const Energy& energy) {
     if (impl_->pending_energy.size() < kBufferedSamples) return;
     h5::QuietErrors quiet;
     impl_->flush_energy();
+}
+
+void RunWriter::append_crossing(const HoleCrossing& crossing) {
+    if (!impl_->open_file().crossings) return;
+    impl_->pending_crossings.push_back(crossing);
+    if (impl_->pending_crossings.size() < kBufferedSamples) return;
+    h5::QuietErrors quiet;
+    impl_->flush_crossings();
 }
 
 void RunWriter::append_frame(const FrameData& frame) {

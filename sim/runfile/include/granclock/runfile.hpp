@@ -44,6 +44,9 @@ class RunWriter {
     void append_counts(const Counts& counts);
     void append_energy(const Energy& energy);
     void append_frame(const FrameData& frame);
+    // A passage through the hole. A resumed file of format 1.0 has no /crossings and
+    // gets none, so that it never holds only part of them.
+    void append_crossing(const HoleCrossing& crossing);
     // Replaces the previous checkpoint and flushes the file.
     void write_checkpoint(const EngineState& state);
     void write_event_stats(const EventStats& stats, double wall_seconds);
@@ -77,6 +80,10 @@ class RunReader {
     FrameData frame(std::size_t index) const;
     bool has_checkpoint() const;
     EngineState checkpoint() const;
+    // False for files of format 1.0, written before passages through the hole were kept.
+    bool has_crossings() const;
+    // Every passage through the hole, in time order (empty without has_crossings()).
+    std::vector<HoleCrossing> crossings() const;
 
   private:
     struct Impl;
