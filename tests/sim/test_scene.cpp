@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -81,7 +82,7 @@ TEST_CASE("bad scenes are refused with the file, the key and what is allowed", "
                     "[0, 1]");
     require_refused("[container]\nhole_width = 60.0\n", "container.hole_width", "within the wall");
     require_refused("[drive]\nkind = \"sinus\"\n", "drive.kind",
-                    "zero-amplitude, saw-tooth, thermal");
+                    "zero-amplitude, saw-tooth, thermal, sinusoidal");
     require_refused("[small]\ncount = 0\n[large]\ncount = 0\n", "small.count", "no spheres");
     require_refused("name = \"x\"\n[drive\n", "test.toml:2", "not valid TOML");
 }
@@ -93,6 +94,23 @@ TEST_CASE("command-line overrides (--set) reach any key; unknown ones are refuse
     CHECK(s.name == "other");
     require_refused(default_scene_text(), "drive.speed", "unknown key", {"drive.speed=3"});
     CHECK_THROWS_WITH(read(default_scene_text(), {"novalue"}), Contains("key=value"));
+}
+
+TEST_CASE("a sinusoidal floor takes drive.frequency or drive.vb, and each fixes the other",
+          "[scene]") {
+    const double pi = std::acos(-1.0);
+    // V_b = A omega / 2 (the peak speed A omega is v_b = 2 V_b).
+    const Scene by_frequency =
+        read("[drive]\nkind = \"sinusoidal\"\namplitude = 0.5\nfrequency = 0.4\n");
+    CHECK(by_frequency.system.drive.vb == Approx(0.5 * 0.5 * 2 * pi * 0.4));
+    const Scene by_speed = read("[drive]\nkind = \"sinusoidal\"\namplitude = 0.5\nvb = 1.0\n");
+    CHECK(by_speed.system.drive.frequency == Approx(2.0 / (2 * pi * 0.5)));
+    require_refused("[drive]\nkind = \"sinusoidal\"\nvb = 1.0\nfrequency = 2.0\n",
+                    "drive.frequency", "not both");
+    require_refused("[drive]\nkind = \"sinusoidal\"\namplitude = 80.0\n", "drive.amplitude",
+                    "no room below the ceiling");
+    require_refused("[drive]\nkind = \"saw-tooth\"\nfrequency = 2.0\n", "drive.frequency",
+                    "unknown key");
 }
 
 TEST_CASE("a missing scene file is a clear error", "[scene]") {

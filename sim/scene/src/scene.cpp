@@ -47,10 +47,12 @@ Drive read_drive(SceneReader& r) {
     for (const DriveParameter& p : info.parameters)
         d.*p.field =
             r.number(std::string(p.key), p.fallback, p.zero_allowed ? non_negative() : positive());
-    // Both set the floor's speed (with the amplitude); only one may be given.
-    if (r.has("drive.frequency") && r.has("drive.vb"))
-        throw r.error("drive.frequency", "give drive.frequency or drive.vb, not both");
-    if (info.derive) info.derive(d);
+    if (info.derive) {
+        // Both fix the floor's speed (with the amplitude); only one may be given.
+        if (r.has("drive.frequency") && r.has("drive.vb"))
+            throw r.error("drive.frequency", "give drive.frequency or drive.vb, not both");
+        info.derive(d);
+    }
     return d;
 }
 

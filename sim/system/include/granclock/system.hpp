@@ -49,8 +49,8 @@ struct Drive {
     DriveKind kind = DriveKind::ZeroAmplitude;
     double vb = 0.72;         // paper's V_b in units of sqrt(4 g r1)
     double amplitude = 0.0;   // amplitude A (SawTooth: the stroke; Sinusoidal: half of it)
-    double frequency = 0.0;   // cycles per unit time (Sinusoidal only); 0: set by vb
     double temperature = 1.0; // wall temperature k_B T in m1 g r1 (Thermal only)
+    double frequency = 0.0;   // cycles per unit time (Sinusoidal only); 0: set by vb
 
     double floor_speed() const { return 2.0 * vb; } // v_b in simulation units
     double period() const { return amplitude / floor_speed(); }
