@@ -1,7 +1,7 @@
 # The one thin command-line program on top of the libraries.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp)
+set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp cmd_flux.cpp flux_report.cpp)
 if(GRANCLOCK_WITH_RENDER)
   list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp run_media.cpp)
 else()

@@ -1,11 +1,13 @@
 // granclock analyze: the state a run's count series shows, and its period.
 #include "analysis_report.hpp"
 #include "commands.hpp"
+#include "flux_report.hpp"
 
 #include "granclock/runfile.hpp"
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 namespace granclock::cli {
 
@@ -56,10 +58,18 @@ void register_analyze(CLI::App& app, Command& chosen) {
                 throw InputError(flags->run + ": " + std::to_string(counts.size()) +
                                  " count samples; at least 20 are needed (output.count_interval)");
             const PopulationSummary summary = summarize_populations(counts, flags->transient);
-            if (flags->json)
-                std::printf("%s\n", to_json(summary).dump(2).c_str());
-            else
+            // Files of format 1.0 hold no passages through the hole.
+            std::optional<HoleFlux> flux;
+            if (run.has_crossings())
+                flux = measure_hole_flux(counts.front(), run.crossings(), summary.from, summary.to);
+            if (flags->json) {
+                nlohmann::json report = to_json(summary);
+                if (flux) report["hole_flux"] = to_json(*flux);
+                std::printf("%s\n", report.dump(2).c_str());
+            } else {
                 std::printf("%s: %s\n", flags->run.c_str(), describe(summary).c_str());
+                if (flux) std::printf("%s", describe(*flux).c_str());
+            }
             return 0;
         };
     });

@@ -215,4 +215,12 @@ void save_flow_plot(const std::string& path, const FlowPlot& diagram, FigureSize
                 });
 }
 
+void save_flux_comparison(const std::string& path, const FluxComparison& comparison,
+                          FigureSize size) {
+    save_figure(path, size,
+                [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+                    plot::draw_flux_comparison(cr, text, style, area, comparison);
+                });
+}
+
 } // namespace granclock

@@ -67,5 +67,7 @@ DataToDevice draw_orbit(cairo_t* cr, TextPainter& text, const Style& style, Rect
                         const CountSeries& series, const OrbitPlotOptions& options);
 DataToDevice draw_flow_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
                             const FlowPlot& diagram);
+DataToDevice draw_flux_comparison(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                                  const FluxComparison& comparison);
 
 } // namespace granclock::plot

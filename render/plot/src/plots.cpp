@@ -243,4 +243,80 @@ DataToDevice draw_flow_plot(cairo_t* cr, TextPainter& text, const Style& style, 
     return map;
 }
 
+namespace {
+
+// Small spheres as filled black discs, large ones as open squares.
+void mark_rate(cairo_t* cr, const Style& style, Point p, int species) {
+    const double size = style.font_size * 0.3;
+    cairo_new_path(cr);
+    set_gray(cr, 0);
+    if (species == 0) {
+        cairo_arc(cr, p.x, p.y, size, 0, 2 * M_PI);
+        cairo_fill(cr);
+        return;
+    }
+    cairo_set_line_width(cr, style.line_width);
+    cairo_rectangle(cr, p.x - size, p.y - size, 2 * size, 2 * size);
+    cairo_stroke(cr);
+}
+
+// The decades spanned by every rate, one decade of margin rounded out.
+std::pair<double, double> log_range(const FluxComparison& comparison) {
+    double low = 1e300, high = -1e300;
+    for (const auto& rates : comparison.rates)
+        for (const Point& p : rates)
+            for (const double v : {p.x, p.y}) {
+                low = std::min(low, std::log10(v));
+                high = std::max(high, std::log10(v));
+            }
+    if (low > high) return {-1, 0};
+    return {std::floor(low - 0.25), std::ceil(high + 0.25)};
+}
+
+} // namespace
+
+DataToDevice draw_flux_comparison(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                                  const FluxComparison& comparison) {
+    AxesSpec spec;
+    std::tie(spec.x_min, spec.x_max) = log_range(comparison);
+    spec.y_min = spec.x_min;
+    spec.y_max = spec.x_max;
+    spec.x_label = "log<sub>10</sub> <i>F<sub>i</sub></i> of the flux model";
+    spec.y_label = "log<sub>10</sub> <i>F<sub>i</sub></i> measured";
+    spec.title = comparison.title;
+    spec.square = true;
+    const DataToDevice map = draw_axes(cr, text, style, outer, spec);
+    cairo_save(cr);
+    clip_to(cr, map.area);
+    const auto line = [&](double offset) {
+        const Point a = map(spec.x_min, spec.x_min + offset),
+                    b = map(spec.x_max, spec.x_max + offset);
+        cairo_move_to(cr, a.x, a.y);
+        cairo_line_to(cr, b.x, b.y);
+        cairo_stroke(cr);
+    };
+    cairo_set_line_width(cr, style.line_width);
+    set_gray(cr, 0.5);
+    const double dashes[] = {style.line_width * 4, style.line_width * 3};
+    cairo_set_dash(cr, dashes, 2, 0);
+    line(0);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    if (comparison.scale > 0) {
+        set_gray(cr, 0);
+        line(std::log10(comparison.scale));
+    }
+    for (int species = 0; species < 2; ++species)
+        for (const Point& p : comparison.rates[species])
+            mark_rate(cr, style, map(std::log10(p.x), std::log10(p.y)), species);
+    cairo_restore(cr);
+    set_gray(cr, 0);
+    const double pad = style.font_size * 0.6;
+    const double row = text.size("0").y;
+    mark_rate(cr, style, {map.area.x + pad * 1.5, map.area.y + pad + row * 0.5}, 0);
+    text.draw("small", map.area.x + pad * 2.5, map.area.y + pad + row * 0.5, Anchor::MiddleLeft);
+    mark_rate(cr, style, {map.area.x + pad * 1.5, map.area.y + pad + row * 1.5}, 1);
+    text.draw("large", map.area.x + pad * 2.5, map.area.y + pad + row * 1.5, Anchor::MiddleLeft);
+    return map;
+}
+
 } // namespace granclock::plot

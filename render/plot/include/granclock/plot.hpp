@@ -91,6 +91,15 @@ struct FlowPlot {
     std::string title;
 };
 
+// The rate of passage through the hole measured against a model's (granclock flux), on
+// log-log axes: one point per population bin and species, with the line measured =
+// scale * model and, dashed, measured = model.
+struct FluxComparison {
+    std::array<std::vector<Point>, 2> rates; // per species: (model rate, measured rate), > 0
+    double scale = 0;                        // 0: no fitted line
+    std::string title;
+};
+
 // A Cairo image surface kept from frame to frame, so that movie panels allocate
 // nothing per frame. Draw calls clear the canvas to white first.
 class PlotCanvas {
@@ -132,5 +141,7 @@ void save_count_plot(const std::string& path, const CountSeries& series,
 void save_orbit(const std::string& path, const CountSeries& series,
                 const OrbitPlotOptions& options = {}, FigureSize size = {252, 252});
 void save_flow_plot(const std::string& path, const FlowPlot& diagram, FigureSize size = {252, 252});
+void save_flux_comparison(const std::string& path, const FluxComparison& comparison,
+                          FigureSize size = {252, 252});
 
 } // namespace granclock
