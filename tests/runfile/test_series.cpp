@@ -1,5 +1,5 @@
-// Time series (counts, energies, frames): bit-identical round trips, the .partial file
-// of an unfinished run, and resuming from a checkpoint.
+// Time series (counts, energies, frames, passages through the hole): bit-identical round trips, the
+// .partial file of an unfinished run, and resuming from a checkpoint.
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -210,4 +210,45 @@ TEST_CASE("resuming a finished run keeps the finished file until the resumed one
     const std::vector<double> times = count_times(RunReader(path));
     CHECK(times.size() == 12);
     CHECK(times.back() == 11.5);
+}
+
+TEST_CASE("passages through the hole come back bit for bit; resume drops the later ones",
+          "[runfile]") {
+    const test::ScratchFolder folder;
+    const std::string path = folder.file("run.h5");
+    std::vector<HoleCrossing> written;
+    for (int i = 0; i < 20000; ++i) // more than one block of buffered rows
+        written.push_back({sample_time(i), static_cast<std::uint8_t>(i % 3 == 0 ? kLarge : kSmall),
+                           static_cast<std::uint8_t>(i % 2)});
+    const double checkpoint_time = sample_time(15000);
+    {
+        RunWriter writer = RunWriter::create(path, test::make_header());
+        for (const HoleCrossing& c : written) {
+            writer.append_crossing(c);
+            if (c.time == checkpoint_time)
+                writer.write_checkpoint(test::make_state(kParticles, checkpoint_time, 1));
+        }
+        // Dropped without finish: the passages after the checkpoint are in the file too.
+    }
+    {
+        const RunReader killed(path);
+        REQUIRE(killed.has_crossings());
+        const std::vector<HoleCrossing> read = killed.crossings();
+        REQUIRE(read.size() == written.size());
+        for (std::size_t i = 0; i < read.size(); ++i) {
+            INFO("passage " << i);
+            REQUIRE(std::memcmp(&read[i].time, &written[i].time, sizeof(double)) == 0);
+            REQUIRE(read[i].species == written[i].species);
+            REQUIRE(read[i].from == written[i].from);
+        }
+    }
+
+    RunWriter resumed = RunWriter::resume(path);
+    resumed.append_crossing({checkpoint_time + 1, kLarge, kRightSide});
+    resumed.finish();
+    const std::vector<HoleCrossing> after = RunReader(path).crossings();
+    REQUIRE(after.size() == 15002);
+    CHECK(after[15000].time == checkpoint_time);
+    CHECK(after.back().time == checkpoint_time + 1);
+    CHECK(after.back().from == kRightSide);
 }

@@ -112,6 +112,23 @@ TEST_CASE("a run file of format 1.0 reads: header, counts, frames, checkpoint", 
     CHECK(state.stats.of(EventType::SideWall) == 26);
     CHECK(state.stats.of(EventType::CellCrossing) == 1071);
     CHECK(state.stats.stale == 0);
+    // Passages through the hole came with format 1.1.
+    CHECK_FALSE(reader.has_crossings());
+    CHECK(reader.crossings().empty());
+}
+
+TEST_CASE("a resumed run file of format 1.0 gets no passages, so never a part of them",
+          "[runfile]") {
+    const test::ScratchFolder folder;
+    const std::string path = folder.file("old.h5");
+    std::filesystem::copy_file(kOldFile, path);
+    RunWriter resumed = RunWriter::resume(path);
+    resumed.append_counts({65.0, {10, 1}, {2, 2}});
+    resumed.append_crossing({61.0, kSmall, kLeftSide});
+    resumed.finish();
+    const RunReader reader(path);
+    CHECK(reader.counts().size() == 14);
+    CHECK_FALSE(reader.has_crossings());
 }
 
 TEST_CASE("event counts go by name: missing ones read as 0, unknown ones are ignored",
@@ -137,8 +154,8 @@ TEST_CASE("a run file of a newer major version is refused, a newer minor is read
     const std::string newer_major = write_run(folder, "major.h5");
     set_attribute(newer_major, "/", "format_version", std::int64_t{2});
     const std::string printed = test::captured_stderr([&] {
-        CHECK_THROWS_WITH(RunReader(newer_major), Contains(newer_major) && Contains("format 2.0") &&
-                                                      Contains("(1.0)") &&
+        CHECK_THROWS_WITH(RunReader(newer_major), Contains(newer_major) && Contains("format 2.1") &&
+                                                      Contains("(1.1)") &&
                                                       Contains("upgrade granclock"));
         CHECK_THROWS_AS(RunReader(newer_major), InputError);
         CHECK_THROWS_AS(RunWriter::resume(newer_major), InputError);
@@ -155,7 +172,7 @@ TEST_CASE("a run file of a newer major version is refused, a newer minor is read
                       Contains(newer_minor) && Contains("format 1.7") && Contains("upgrade"));
 }
 
-TEST_CASE("a new run file says format 1.0", "[runfile]") {
+TEST_CASE("a new run file says format 1.1", "[runfile]") {
     const test::ScratchFolder folder;
     const std::string path = write_run(folder, "run.h5");
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -171,5 +188,5 @@ TEST_CASE("a new run file says format 1.0", "[runfile]") {
     H5Aclose(minor_attribute);
     H5Fclose(file);
     CHECK(major == 1);
-    CHECK(minor == 0);
+    CHECK(minor == 1);
 }
