@@ -64,10 +64,13 @@ double worst_violation(const Simulator& sim) {
 
 TEST_CASE("no overlap, no escape, no crossing outside the hole over a long driven run",
           "[invariants]") {
-    for (const char* drive : {"zero-amplitude", "saw-tooth"}) {
+    // The sinusoid's mean kick is weaker: at the same V_b it would hardly reach the hole.
+    for (const auto& [drive, vb] :
+         {std::pair{"zero-amplitude", "0.5"}, std::pair{"saw-tooth", "0.5"},
+          std::pair{"sinusoidal", "1.0"}}) {
         SceneReader reader(default_scene_text(), "<embedded>",
                            {std::string("drive.kind=") + drive, "drive.amplitude=0.5",
-                            "drive.vb=0.5", "initial.seed=7"});
+                            std::string("drive.vb=") + vb, "initial.seed=7"});
         const Scene scene = read_scene(reader);
         Simulator sim(scene.system, scene.engine, scene.initial);
         double worst = 0;
