@@ -134,6 +134,14 @@ void require_same_run(const std::string& a_path, const std::string& b_path) {
     CHECK(last_a.positions == last_b.positions); // bit for bit
     CHECK(a.checkpoint().position == b.checkpoint().position);
     CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+    const auto passages_a = a.crossings(), passages_b = b.crossings();
+    REQUIRE(passages_a.size() == passages_b.size());
+    for (std::size_t k = 0; k < passages_a.size(); ++k) {
+        INFO("passage " << k);
+        REQUIRE(passages_a[k].time == passages_b[k].time);
+        REQUIRE(passages_a[k].species == passages_b[k].species);
+        REQUIRE(passages_a[k].from == passages_b[k].from);
+    }
 }
 
 } // namespace
