@@ -1,6 +1,7 @@
 // Engine speed: collisions (sphere-sphere plus sphere-wall) and events (all, cell
 // crossings included) per second after a warm-up, the share of each event type, the
-// cost per event against N (box widened to keep the density) and against the cell size.
+// cost per event against N (box widened to keep the density) and against the cell size,
+// and simulated time per second under the zero-amplitude and the sinusoidal floor.
 //   build/bench/engine/engine_bench [--quick]
 #include "granclock/scene.hpp"
 #include "granclock/simulator.hpp"
@@ -84,6 +85,39 @@ void report_scene(const char* label, const Scene& scene, double warmup, std::uin
                 static_cast<double>(after.stale - before.stale) / total);
 }
 
+// Simulated time per wall-clock second: medians over `repeats` stretches of `span`.
+double time_per_second(Simulator& sim, double span, int repeats) {
+    std::vector<double> rates;
+    for (int r = 0; r < repeats; ++r) {
+        const auto start = std::chrono::steady_clock::now();
+        sim.advance_to(sim.time() + span);
+        rates.push_back(
+            span / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return median(rates);
+}
+
+// Each floor at the centre of its window (README): the sinusoid's contacts are searched
+// between the gap's critical points and its resting spheres hop.
+void report_floors(bool quick) {
+    const double warmup = quick ? 200.0 : 2000.0, span = quick ? 200.0 : 2000.0;
+    double zero_rate = 0;
+    for (const char* drive : {"zero-amplitude", "sinusoidal"}) {
+        const bool sinusoid = std::strcmp(drive, "zero-amplitude") != 0;
+        Scene scene = scene_with({std::string("drive.kind=") + drive});
+        scene.system.drive.vb = sinusoid ? 0.85 : 0.50;
+        if (sinusoid) scene.system.drive.amplitude = 1.0;
+        Simulator sim(scene.system, scene.engine, scene.initial);
+        sim.advance_to(warmup);
+        const double rate = time_per_second(sim, span, 3);
+        if (!sinusoid) zero_rate = rate;
+        const std::string name = sinusoid ? "sinusoidal_A1_vb0.85" : "zero_amplitude_vb0.50";
+        std::printf("time_per_second_%s: %.0f\n", name.c_str(), rate);
+        if (sinusoid)
+            std::printf("time_per_second_ratio_sinusoidal_vs_zero: %.2f\n", rate / zero_rate);
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -119,5 +153,6 @@ int main(int argc, char** argv) {
         std::printf("collisions_per_second_cell%.0f: %.0f\n", size,
                     measure(sim, events / 2, 3).collisions_per_second);
     }
+    report_floors(quick);
     return 0;
 }

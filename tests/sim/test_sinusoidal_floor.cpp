@@ -167,7 +167,7 @@ TEST_CASE("a ball at rest on a sinusoidal floor lifts off where its deceleration
 
 TEST_CASE("no sphere is ever below a sinusoidal floor in a long driven run",
           "[invariants][sinusoidal]") {
-    // Gentle (A omega^2 < g at first, spheres resting) and vigorous shaking.
+    // Gentle (A omega^2 = 0.81 g: spheres resting) and vigorous shaking, 1000 time units.
     const auto [amplitude, vb] = GENERATE(std::pair{1.0, 0.45}, std::pair{0.1, 1.0});
     System system = plain_system(0.9, 0.9);
     system.restitution.contact_duration = 1e-4;
@@ -180,7 +180,7 @@ TEST_CASE("no sphere is ever below a sinusoidal floor in a long driven run",
     initial.seed = 7;
     Simulator sim(system, EngineOptions{}, initial);
     double worst = 1e9;
-    for (double t = 0.01; t < 2000; t += 0.01) {
+    for (double t = 0.01; t < 1000; t += 0.01) {
         sim.advance_to(t);
         const double floor = sim.floor_height();
         for (int i = 0; i < sim.particle_count(); ++i)

@@ -84,7 +84,7 @@ class SinusoidalFloor final : public FloorDrive {
         const bool resting = until_lift > 0 && 2 * e * approach <= push * hop_;
         if (!resting) return moving_floor_bounce(v, e, floor_speed);
         if (until_lift > kLiftMargin * period_)
-            v[2] = hop_speed(hit, hop_to_lift(until_lift));
+            v[2] = hop_speed(hit, hop_duration(until_lift));
         else // lift-off within round-off: leave with the floor, a hair faster
             v[2] = floor_speed + kLiftKick * amplitude_ * omega_;
         return e;
@@ -139,9 +139,10 @@ class SinusoidalFloor final : public FloorDrive {
         if (phase <= kTwoPi - lift_phase_) return 0.0;
         return (kTwoPi + lift_phase_ - phase) / omega_;
     }
-    // The last hop before lift-off goes straight to it, so that no hop is much shorter
-    // than half a hop: a short one would land within round-off of its start.
-    double hop_to_lift(double until_lift) const {
+    // Within 1.5 hops of lift-off the hop goes straight to it, so that a riding sphere's
+    // last hop is at least half a hop long (only a sphere come to rest just before
+    // lift-off makes a shorter one).
+    double hop_duration(double until_lift) const {
         return until_lift < 1.5 * hop_ ? until_lift : hop_;
     }
     // The vertical speed of the parabola from the sphere's centre now to the floor's
