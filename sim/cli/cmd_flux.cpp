@@ -117,8 +117,9 @@ void save_plot(const FluxArgs& a, const Measured& m) {
     }
     comparison.scale = m.scale.common;
     char title[160];
-    std::snprintf(title, sizeof title, "<i>V</i><sub>b</sub> = %.3g, <i>D</i> = %.3g, <i>c</i> = %.3g",
-                  m.vb, m.D, m.scale.common);
+    std::snprintf(title, sizeof title,
+                  "<i>V</i><sub>b</sub> = %.3g, <i>D</i> = %.3g, <i>c</i> = %.3g", m.vb, m.D,
+                  m.scale.common);
     comparison.title = title;
     save_flux_comparison(a.plot, comparison);
     std::fprintf(stderr, "granclock: wrote %s\n", a.plot.c_str());
