@@ -112,6 +112,23 @@ TEST_CASE("a run file of format 1.0 reads: header, counts, frames, checkpoint", 
     CHECK(state.stats.of(EventType::SideWall) == 26);
     CHECK(state.stats.of(EventType::CellCrossing) == 1071);
     CHECK(state.stats.stale == 0);
+    // Passages through the hole came with format 1.1.
+    CHECK_FALSE(reader.has_crossings());
+    CHECK(reader.crossings().empty());
+}
+
+TEST_CASE("a resumed run file of format 1.0 gets no passages, so never a part of them",
+          "[runfile]") {
+    const test::ScratchFolder folder;
+    const std::string path = folder.file("old.h5");
+    std::filesystem::copy_file(kOldFile, path);
+    RunWriter resumed = RunWriter::resume(path);
+    resumed.append_counts({65.0, {10, 1}, {2, 2}});
+    resumed.append_crossing({61.0, kSmall, kLeftSide});
+    resumed.finish();
+    const RunReader reader(path);
+    CHECK(reader.counts().size() == 14);
+    CHECK_FALSE(reader.has_crossings());
 }
 
 TEST_CASE("event counts go by name: missing ones read as 0, unknown ones are ignored",

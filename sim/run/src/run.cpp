@@ -134,6 +134,13 @@ struct Run::Impl {
         return own;
     }
 
+    // Every passage through the hole goes to the run file as it happens.
+    void record_crossings() {
+        sim->set_hole_crossing_observer(
+            [](const HoleCrossing& c, void* w) { static_cast<RunWriter*>(w)->append_crossing(c); },
+            &*writer);
+    }
+
     void save_checkpoint() { writer->write_checkpoint(sim->checkpoint()); }
 };
 
@@ -151,6 +158,7 @@ Run Run::create(RunHeader header, const std::string& path) {
     impl->path = path;
     check_disk_space(scene, path);
     impl->writer.emplace(RunWriter::create(path, impl->header));
+    impl->record_crossings();
     return Run(std::move(impl));
 }
 
@@ -177,6 +185,7 @@ Run Run::resume(const std::string& path) {
     impl->path = path;
     impl->resumed = true;
     impl->writer.emplace(RunWriter::resume(path));
+    impl->record_crossings();
     return Run(std::move(impl));
 }
 

@@ -194,6 +194,14 @@ Series::Spec Series::frames_spec(hsize_t particles) {
              {"positions", H5T_NATIVE_FLOAT, {particles, 3}, one_frame_per_chunk}}};
 }
 
+Series::Spec Series::crossings_spec() {
+    const h5::RowStorage storage{4096, 0};
+    return {"crossings",
+            {{"time", H5T_NATIVE_DOUBLE, {}, storage},
+             {"species", H5T_NATIVE_UINT8, {}, storage},
+             {"from", H5T_NATIVE_UINT8, {}, storage}}};
+}
+
 Series Series::create(const h5::Group& root, const Spec& spec) {
     const h5::Group group = root.create_group(spec.group);
     std::vector<h5::Dataset> columns;
@@ -339,7 +347,9 @@ std::uint64_t run_file_bytes(const Scene& scene, double time) {
            runfile::series_bytes(Series::energy_spec(),
                                  runfile::samples_by(o.energy_interval, time)) +
            runfile::series_bytes(Series::frames_spec(n),
-                                 runfile::samples_by(o.frame_interval, time));
+                                 runfile::samples_by(o.frame_interval, time)) +
+           // Passages through the hole come at the gas's own rate: one chunk is allowed for.
+           runfile::series_bytes(Series::crossings_spec(), 1);
 }
 
 } // namespace granclock
