@@ -4,7 +4,7 @@
 # `granclock analyze` on every run. Run files go to out/window/, the table to
 # out/window/table.txt (state, period, n_1l range, flux of each species from each side).
 # Runs already there are kept, so the script can be stopped and started again.
-#   nice scripts/window-scan.sh [build/granclock]
+#   nice bench/window-scan.sh [build/granclock]
 set -eu
 granclock=${1:-./build/granclock}
 out=out/window
