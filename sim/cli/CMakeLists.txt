@@ -1,7 +1,7 @@
 # The one thin command-line program on top of the libraries.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp cmd_flux.cpp flux_report.cpp)
+set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp cmd_export.cpp cmd_flux.cpp flux_report.cpp)
 if(GRANCLOCK_WITH_RENDER)
   list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp run_media.cpp)
 else()
@@ -11,7 +11,7 @@ add_executable(granclock ${cli_sources})
 # The binary sits at build/granclock, where the README's first command runs it.
 set_target_properties(granclock PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(granclock PRIVATE granclock_run granclock_engine granclock_scene
-                                        granclock_runfile granclock_files granclock_flux granclock_interrupt
+                                        granclock_runfile granclock_files granclock_export granclock_flux granclock_interrupt
                                         granclock_analysis nlohmann_json::nlohmann_json
                                         CLI11::CLI11)
 if(GRANCLOCK_WITH_RENDER)

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 using namespace granclock;
 using namespace granclock::test;
@@ -138,4 +139,20 @@ TEST_CASE("a scene's movie and stills are switched off by --no-movie and --no-st
     REQUIRE(run_granclock("run '" + ci_scene() + "' --quiet" + sets).exit_code == 0);
     CHECK(std::filesystem::exists(media + "/m.mp4"));
     CHECK(std::filesystem::exists(media + "/ci-small_t10.png"));
+}
+
+TEST_CASE("granclock export writes extended XYZ, H5MD and XDMF, and refuses other names", "[cli]") {
+    const std::string xyz = in_scratch("export/run.xyz"), h5md = in_scratch("export/run.h5md"),
+                      xdmf = in_scratch("export/run.xdmf");
+    const Result r = run_granclock("export '" + ci_run() + "' --xyz '" + xyz + "' --h5md '" + h5md +
+                                   "' --xdmf '" + xdmf + "'");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    for (const std::string& file : {xyz, h5md, xdmf}) {
+        CHECK(std::filesystem::exists(file));
+        CHECK(r.out.find("wrote " + file) != std::string::npos);
+    }
+    CHECK(first_bytes(h5md, 4) == "\x89HDF");
+    CHECK(run_granclock("export '" + ci_run() + "'").exit_code == 2);
+    CHECK(run_granclock("export '" + ci_run() + "' --xyz x.txt").exit_code == 2);
 }

@@ -320,6 +320,43 @@ void Group::set_text(const std::string& name, const std::string& value) const {
           "cannot write the attribute");
 }
 
+namespace {
+
+// A new attribute of `count` elements of `type` holding `data`.
+void write_array_attribute(const Group& group, const std::string& name, hid_t type,
+                           std::size_t count, const void* data) {
+    const std::string object = group.path_of(name);
+    const std::vector<hsize_t> shape{count};
+    Handle space = simple_space(shape, shape, group.file(), object);
+    Handle attribute =
+        own(H5Acreate2(group.id(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+            H5Aclose, group.file(), object, "cannot create the attribute");
+    check(H5Awrite(attribute.get(), type, data), group.file(), object,
+          "cannot write the attribute");
+}
+
+} // namespace
+
+template <class T>
+void Group::set_numbers(const std::string& name, const std::vector<T>& values) const {
+    write_array_attribute(*this, name, native_type<T>(), values.size(), values.data());
+}
+
+template void Group::set_numbers<std::int32_t>(const std::string&,
+                                               const std::vector<std::int32_t>&) const;
+template void Group::set_numbers<double>(const std::string&, const std::vector<double>&) const;
+
+void Group::set_texts(const std::string& name, const std::vector<std::string>& values) const {
+    std::size_t longest = 1;
+    for (const std::string& v : values)
+        longest = std::max(longest, v.size());
+    std::string packed(longest * values.size(), '\0');
+    for (std::size_t i = 0; i < values.size(); ++i)
+        packed.replace(i * longest, values[i].size(), values[i]);
+    Handle type = text_type(longest, file_, path_ + "@" + name);
+    write_array_attribute(*this, name, type.get(), values.size(), packed.data());
+}
+
 std::string Group::text(const std::string& name) const {
     const std::string object = path_ + "@" + name;
     Handle attribute = open_attribute(name);

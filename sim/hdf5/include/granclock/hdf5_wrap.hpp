@@ -64,6 +64,10 @@ class Group {
     template <class T>
     void set_number(const std::string& name, T value) const;
     void set_text(const std::string& name, const std::string& value) const;
+    // One-dimensional attributes, created anew (for files written once, as exports are).
+    template <class T>
+    void set_numbers(const std::string& name, const std::vector<T>& values) const;
+    void set_texts(const std::string& name, const std::vector<std::string>& values) const;
     template <class T>
     T number(const std::string& name) const;
     std::string text(const std::string& name) const;
