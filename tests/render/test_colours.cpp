@@ -30,6 +30,22 @@ TEST_CASE("the colour scale runs from dark violet to bright yellow, brighter all
     CHECK(colour_map(7.0) == high);
 }
 
+TEST_CASE("the colour scale is matplotlib's viridis, entry for entry") {
+    // Entries 0, 64, 128, 191 and 255 of matplotlib's published 256-entry table.
+    const std::pair<int, Rgb> published[] = {{0, {0.267004f, 0.004874f, 0.329415f}},
+                                             {64, {0.229739f, 0.322361f, 0.545706f}},
+                                             {128, {0.127568f, 0.566949f, 0.550556f}},
+                                             {191, {0.360741f, 0.785964f, 0.387814f}},
+                                             {255, {0.993248f, 0.906157f, 0.143936f}}};
+    for (const auto& [entry, colour] : published) {
+        const Rgb ours = colour_map(entry / 255.0);
+        INFO("entry " << entry);
+        CHECK(ours.r == Approx(colour.r).margin(1e-6));
+        CHECK(ours.g == Approx(colour.g).margin(1e-6));
+        CHECK(ours.b == Approx(colour.b).margin(1e-6));
+    }
+}
+
 TEST_CASE("scene keys set the camera, the colours and the stills") {
     SceneReader reader(R"(
 [camera]

@@ -1,5 +1,7 @@
 #include "granclock/render.hpp"
 
+#include "viridis_table.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -18,15 +20,13 @@ Rgb parse_colour(const std::string& text) {
 }
 
 Rgb colour_map(double t) {
-    // Nine samples of matplotlib's viridis at t = 0, 1/8, ..., 1, interpolated linearly.
-    static constexpr float samples[9][3] = {
-        {0.267f, 0.005f, 0.329f}, {0.279f, 0.175f, 0.483f}, {0.230f, 0.322f, 0.546f},
-        {0.173f, 0.449f, 0.558f}, {0.128f, 0.567f, 0.551f}, {0.158f, 0.684f, 0.502f},
-        {0.369f, 0.789f, 0.383f}, {0.678f, 0.864f, 0.190f}, {0.993f, 0.906f, 0.144f}};
-    const double x = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0) * 8.0;
-    const int i = std::min(7, static_cast<int>(x));
+    // Between two of the table's 256 entries, linearly.
+    const double x = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0) * 255.0;
+    const int i = std::min(254, static_cast<int>(x));
     const auto f = static_cast<float>(x - i);
-    auto mix = [&](int c) { return samples[i][c] + f * (samples[i + 1][c] - samples[i][c]); };
+    const auto& below = detail::kViridis[i];
+    const auto& above = detail::kViridis[i + 1];
+    auto mix = [&](int c) { return below[c] + f * (above[c] - below[c]); };
     return {mix(0), mix(1), mix(2)};
 }
 
