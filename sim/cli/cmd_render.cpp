@@ -40,6 +40,7 @@ struct RenderArgs : DrawArgs {
     int strip = 0;
     double from = 0, to = 0;
     bool has_from = false, has_to = false;
+    std::vector<double> times; // --times: the strip's panels at these times
     std::string out;
     // --movie and the flags that override the run's [movie] keys
     MovieOverrides movie;
@@ -118,12 +119,13 @@ class RunFrames {
 
 // The frame nearest t, when t lies among the frames (half a frame spacing beyond them
 // at most); otherwise InputError saying where the frames are.
-std::size_t frame_near(const StoredTrajectory& frames, const std::vector<double>& times, double t) {
+std::size_t frame_near(const StoredTrajectory& frames, const std::vector<double>& times, double t,
+                       const char* option) {
     const double half_spacing =
         times.size() > 1 ? 0.5 * (times.back() - times.front()) / double(times.size() - 1) : 0;
     if (!std::isfinite(t) || t < times.front() - half_spacing || t > times.back() + half_spacing) {
         char message[160];
-        std::snprintf(message, sizeof message, "--still t=%g: the run's frames span t = %g to %g",
+        std::snprintf(message, sizeof message, "%s%g: the run's frames span t = %g to %g", option,
                       t, times.front(), times.back());
         throw InputError(message);
     }
@@ -137,7 +139,7 @@ std::size_t still_frame(const StoredTrajectory& frames, const std::vector<double
         std::size_t used = 0;
         if (still.rfind("t=", 0) == 0) {
             const double t = std::stod(still.substr(2), &used);
-            if (used + 2 == still.size()) return frame_near(frames, times, t);
+            if (used + 2 == still.size()) return frame_near(frames, times, t, "--still t=");
         } else {
             const long k = std::stol(still, &used);
             if (used == still.size()) return frames.checked_index(k);
@@ -148,8 +150,18 @@ std::size_t still_frame(const StoredTrajectory& frames, const std::vector<double
     throw InputError("--still: '" + still + "' is neither t=TIME nor a frame index");
 }
 
-// Times of the strip's snapshots: across [from, to), or across one period of n_1l(t).
+// Times of the strip's snapshots: as given, across [from, to), or across one period of
+// n_1l(t).
 std::vector<double> strip_times(const RunFrames& frames, const RenderArgs& args) {
+    if (!args.times.empty()) {
+        if (args.has_from || args.has_to) throw InputError("--times: give it or --from/--to");
+        if (args.strip != 0 && args.strip != static_cast<int>(args.times.size()))
+            throw InputError("--strip " + std::to_string(args.strip) + ": --times gives " +
+                             std::to_string(args.times.size()) + " panels");
+        for (const double t : args.times)
+            frame_near(frames.frames(), frames.frames().frame_times(), t, "--times ");
+        return args.times;
+    }
     if (args.has_from != args.has_to) throw InputError("--from and --to go together");
     if (args.has_from) {
         if (!(args.to > args.from)) throw InputError("--to must be later than --from");
@@ -192,7 +204,7 @@ void show_progress(std::size_t done, std::size_t total) {
 // The stored run walked by the run loop: its count samples into the log, a movie frame
 // at every stored frame.
 int movie_command(const RenderArgs& args) {
-    if (!args.still.empty() || args.strip != 0 || !args.out.empty())
+    if (!args.still.empty() || args.strip != 0 || !args.times.empty() || !args.out.empty())
         throw InputError("render: --movie writes its own file; give no --still, --strip or --out");
     RunFrames stored(args.run_file);
     const RunReader& run = stored.run();
@@ -221,8 +233,9 @@ int movie_command(const RenderArgs& args) {
 
 int render_command(const RenderArgs& args) {
     if (args.movie.file) return movie_command(args);
-    if (args.still.empty() == (args.strip == 0))
-        throw InputError("render: give one of --still, --strip or --movie");
+    const bool strip = args.strip != 0 || !args.times.empty();
+    if (args.still.empty() == !strip)
+        throw InputError("render: give one of --still, --strip (or --times) or --movie");
     if (args.out.empty()) throw InputError("render: --still and --strip need --out FILE.png");
     require_extension("--out", args.out, args.still.empty() ? "a strip" : "a still", {".png"});
     RunFrames stored(args.run_file);
@@ -235,18 +248,24 @@ int render_command(const RenderArgs& args) {
         std::printf("wrote %s (frame %zu, t = %g)\n", args.out.c_str(), k, times[k]);
         return 0;
     }
+    // A panel as narrow as the box it shows, unless --size says otherwise: the still's
+    // 16:9 would leave most of each panel empty.
+    render::RenderOptions panel = options;
+    if (args.size.empty()) panel.width = std::min(options.width, options.height * 7 / 10);
     std::vector<RunFrames::Drawn> drawn;
     std::vector<std::string> labels;
     for (double t : strip_times(stored, args)) {
         const std::size_t k = stored.frames().nearest_frame(t);
-        drawn.push_back(stored.draw(k, options));
-        labels.push_back("(b" + std::to_string(drawn.size()) + ")");
-        std::printf("%s frame %zu, t = %g\n", labels.back().c_str(), k, times[k]);
+        drawn.push_back(stored.draw(k, panel));
+        char label[64];
+        std::snprintf(label, sizeof label, "(b%zu) t = %g", drawn.size(), times[k]);
+        labels.push_back(label);
+        std::printf("%s: frame %zu\n", label, k);
     }
     std::vector<render::FrameView> views;
     for (const auto& d : drawn)
         views.push_back(stored.view_of(d));
-    write_png(render::draw_strip(renderer, views, options, labels), args.out);
+    write_png(render::draw_strip(renderer, views, panel, labels), args.out);
     std::printf("wrote %s\n", args.out.c_str());
     return 0;
 }
@@ -293,6 +312,11 @@ void register_render(CLI::App& app, Command& chosen) {
         ->each([render_args](const std::string&) { render_args->has_from = true; });
     render->add_option("--to", render_args->to, "strip: the span of the N panels ends here")
         ->each([render_args](const std::string&) { render_args->has_to = true; });
+    render
+        ->add_option("--times", render_args->times,
+                     "strip: one panel at each of these times, e.g. --times 0,2000,4000 (for a "
+                     "run without a period)")
+        ->delimiter(',');
     render->add_option("--out", render_args->out, "PNG file to write (--still, --strip)");
     MovieOverrides& movie = render_args->movie;
     render->add_option("--movie", movie.file,

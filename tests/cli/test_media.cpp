@@ -2,6 +2,7 @@
 #include "cli_support.hpp"
 
 #include "granclock/movie_reader.hpp"
+#include "granclock/png.hpp"
 #include "granclock/runfile.hpp"
 
 #include <catch2/catch.hpp>
@@ -155,4 +156,21 @@ TEST_CASE("granclock export writes extended XYZ, H5MD and XDMF, and refuses othe
     CHECK(first_bytes(h5md, 4) == "\x89HDF");
     CHECK(run_granclock("export '" + ci_run() + "'").exit_code == 2);
     CHECK(run_granclock("export '" + ci_run() + "' --xyz x.txt").exit_code == 2);
+}
+
+TEST_CASE("a strip takes explicit times, labels each panel with its time, and fits the box",
+          "[cli]") {
+    const std::string strip = in_scratch("strip.png");
+    const Result r =
+        run_granclock("render '" + ci_run() + "' --times 0,50,100 --out '" + strip + "'");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("(b2) t = 50: frame 10") != std::string::npos);
+    CHECK(r.out.find("wrote " + strip) != std::string::npos);
+    const Image image = read_png(strip);
+    CHECK(image.width == 3 * (720 * 7 / 10)); // three panels as narrow as the box
+    const Result outside = run_granclock("render '" + ci_run() + "' --times 0,5000 --out x.png");
+    CHECK(outside.exit_code == 2);
+    CHECK(outside.err.find("--times 5000: the run's frames span t = 0 to 200") !=
+          std::string::npos);
 }
