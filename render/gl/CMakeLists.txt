@@ -7,7 +7,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 
 add_library(granclock_render src/camera.cpp src/colours.cpp src/gl_context.cpp src/renderer.cpp
-                             src/strip.cpp src/frame_check.cpp src/render_scene.cpp)
+                             src/strip.cpp src/frame_check.cpp src/render_scene.cpp
+                             src/cairo_canvas.cpp src/frame_key.cpp)
 target_include_directories(granclock_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(granclock_render

@@ -25,6 +25,7 @@ render::RenderOptions small_picture(const render::Camera& camera) {
     options.samples = 4;
     options.camera = camera;
     options.camera.top = 80.0; // the lower half, where the spheres are
+    options.colours.key = false; // the key has frames of its own below
     return options;
 }
 
@@ -44,7 +45,7 @@ void arrange(GoldenFrame& frame) {
 } // namespace
 
 std::vector<GoldenFrame> golden_frames() {
-    std::vector<GoldenFrame> frames(3);
+    std::vector<GoldenFrame> frames(5);
     frames[0].name = "empty_box";
     frames[0].options = small_picture(render::oblique_camera());
     frames[1].name = "spheres_oblique";
@@ -54,6 +55,15 @@ std::vector<GoldenFrame> golden_frames() {
     frames[2].options = small_picture(render::front_camera());
     frames[2].floor_height = 0.5;
     arrange(frames[2]);
+    // The key: the species with their radii, and the colour bar of colouring by height.
+    frames[3].name = "key_species";
+    frames[3].options = small_picture(render::oblique_camera());
+    frames[3].options.colours.key = true;
+    arrange(frames[3]);
+    frames[4].name = "key_height";
+    frames[4].options = frames[3].options;
+    frames[4].options.colours.by = render::ColourBy::Height;
+    arrange(frames[4]);
     return frames;
 }
 

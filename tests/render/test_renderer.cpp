@@ -230,7 +230,9 @@ TEST_CASE("a strip puts the panels side by side with a label under each") {
     const Image strip = draw_strip(renderer, frames, o, {"(b1)", "(b2)"});
     REQUIRE(strip.width == 2 * o.width);
     REQUIRE(strip.height == o.height + o.height / 8);
-    const Image second = renderer.draw(b.view(), o);
+    RenderOptions without_key = o; // the key is drawn on the first panel only
+    without_key.colours.key = false;
+    const Image second = renderer.draw(b.view(), without_key);
     for (int y = 0; y < o.height; y += 7)
         for (int x = 0; x < o.width; x += 7)
             CHECK(std::equal(second.pixel(x, y), second.pixel(x, y) + 4,

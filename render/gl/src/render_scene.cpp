@@ -62,6 +62,7 @@ Colours read_colours(SceneReader& reader) {
     c.wall = colour_key(reader, "colours.wall", c.wall);
     c.floor = colour_key(reader, "colours.floor", c.floor);
     c.wall_opacity = reader.number("colours.wall_opacity", c.wall_opacity, unit_interval());
+    c.key = reader.boolean("colours.key", c.key);
     const auto fallback = std::ranges::find(kColourByNames, c.by, &ColourByName::first)->second;
     const std::string by = reader.text("colours.by", std::string(fallback), colour_by_names());
     c.by = std::ranges::find(kColourByNames, by, &ColourByName::second)->first;

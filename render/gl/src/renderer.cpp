@@ -1,5 +1,7 @@
 #include "granclock/render.hpp"
 
+#include "frame_key.hpp"
+
 #include "gl_functions.hpp"
 #include "shaders.hpp"
 
@@ -82,12 +84,17 @@ void push_divider(std::vector<float>& out, const Container& c, const Colours& co
     push_quad_x(out, X, c.hole_y_max(), D, c.hole_z_min(), c.hole_z_max(), colours.wall, alpha);
 }
 
-std::array<double, 2> value_range(std::span<const float> values, std::array<double, 2> asked) {
+} // namespace
+
+std::array<double, 2> detail::value_range(std::span<const float> values,
+                                          std::array<double, 2> asked) {
     if (asked[0] != asked[1]) return asked;
     if (values.empty()) return {0.0, 1.0};
     const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
     return {*lo, *hi > *lo ? double(*hi) : *lo + 1.0};
 }
+
+namespace {
 
 void check_frame_view(const FrameView& frame, const RenderOptions& options) {
     if (frame.container == nullptr) throw InputError("render: frame has no container");
@@ -249,7 +256,7 @@ void Renderer::Impl::fill_spheres(const FrameView& frame, const Colours& colours
         heights = z;
     }
     const auto values = colours.by == ColourBy::Speed ? frame.speeds : heights;
-    const auto range = value_range(values, colours.range);
+    const auto range = detail::value_range(values, colours.range);
     spheres.resize(7 * n);
     for (std::size_t i = 0; i < n; ++i) {
         const int kind = frame.species[i] == kLarge ? kLarge : kSmall;
@@ -425,6 +432,7 @@ void Renderer::draw(const FrameView& frame, const RenderOptions& options, Image&
     const View view = make_view(options.camera, *frame.container, options.width, options.height);
     r.render(view, options);
     r.read_back(out);
+    if (options.colours.key) detail::draw_key(out, frame, options);
 }
 
 Image Renderer::draw(const FrameView& frame, const RenderOptions& options) {

@@ -1,8 +1,7 @@
 #include "granclock/errors.hpp"
 #include "granclock/render.hpp"
 
-#include <cairo.h>
-#include <pango/pangocairo.h>
+#include "cairo_canvas.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -10,32 +9,6 @@
 
 namespace granclock::render {
 namespace {
-
-template <class T, void (*Free)(T*)>
-struct Deleter {
-    void operator()(T* p) const { Free(p); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, Deleter<cairo_surface_t, cairo_surface_destroy>>;
-using Cairo = std::unique_ptr<cairo_t, Deleter<cairo_t, cairo_destroy>>;
-
-void free_layout(PangoLayout* layout) {
-    g_object_unref(layout);
-}
-using Layout = std::unique_ptr<PangoLayout, Deleter<PangoLayout, free_layout>>;
-using Font = std::unique_ptr<PangoFontDescription,
-                             Deleter<PangoFontDescription, pango_font_description_free>>;
-
-// Cairo's ARGB32 is a native-endian 32-bit word per pixel; Image is R, G, B, A bytes.
-// Only opaque pictures pass here, so premultiplication changes nothing.
-std::uint32_t to_argb(const std::uint8_t* p) {
-    return 0xff000000u | (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
-}
-void from_argb(std::uint32_t v, std::uint8_t* p) {
-    p[0] = (v >> 16) & 0xff;
-    p[1] = (v >> 8) & 0xff;
-    p[2] = v & 0xff;
-    p[3] = 0xff;
-}
 
 void blit(Image& target, const Image& panel, int x0, int y0) {
     for (int y = 0; y < panel.height; ++y)
@@ -47,34 +20,8 @@ void blit(Image& target, const Image& panel, int x0, int y0) {
 
 void draw_label(Image& image, const std::string& text, double x, double y, double size_px,
                 Rgb colour) {
-    Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height));
-    const int stride = cairo_image_surface_get_stride(surface.get());
-    unsigned char* data = cairo_image_surface_get_data(surface.get());
-    auto word = [&](int px, int py) {
-        return reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(py) * stride) +
-               px;
-    };
-    for (int py = 0; py < image.height; ++py)
-        for (int px = 0; px < image.width; ++px)
-            *word(px, py) = to_argb(image.pixel(px, py));
-    cairo_surface_mark_dirty(surface.get());
-
-    Cairo cr(cairo_create(surface.get()));
-    Layout layout(pango_cairo_create_layout(cr.get()));
-    Font font(pango_font_description_from_string("Sans"));
-    pango_font_description_set_absolute_size(font.get(), size_px * PANGO_SCALE);
-    pango_layout_set_font_description(layout.get(), font.get());
-    pango_layout_set_text(layout.get(), text.c_str(), -1);
-    int w = 0, h = 0;
-    pango_layout_get_pixel_size(layout.get(), &w, &h);
-    cairo_set_source_rgb(cr.get(), colour.r, colour.g, colour.b);
-    cairo_move_to(cr.get(), x - 0.5 * w, y - 0.5 * h);
-    pango_cairo_show_layout(cr.get(), layout.get());
-    cairo_surface_flush(surface.get());
-
-    for (int py = 0; py < image.height; ++py)
-        for (int px = 0; px < image.width; ++px)
-            from_argb(*word(px, py), image.pixel(px, py));
+    const detail::CairoCanvas canvas(image, 0, 0, image.width, image.height);
+    canvas.text(text, x, y, size_px, colour, true);
 }
 
 Image draw_strip(Renderer& renderer, std::span<const FrameView> frames,
@@ -92,8 +39,10 @@ Image draw_strip(Renderer& renderer, std::span<const FrameView> frames,
             p[3] = 255;
         }
     Image panel;
+    RenderOptions later = options; // the key once, on the first panel
+    later.colours.key = false;
     for (std::size_t i = 0; i < frames.size(); ++i) {
-        renderer.draw(frames[i], options, panel);
+        renderer.draw(frames[i], i == 0 ? options : later, panel);
         blit(strip, panel, static_cast<int>(i) * options.width, 0);
     }
     for (std::size_t i = 0; i < frames.size() && i < labels.size(); ++i)

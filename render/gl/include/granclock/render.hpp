@@ -50,6 +50,9 @@ struct Colours {
     // Values mapped to the ends of colour_map for speed or height; equal ends: the
     // frame's own range (fine for stills; movies should fix it to avoid flicker).
     std::array<double, 2> range{0.0, 0.0};
+    // A key in the top left corner: the species with their radii, or a colour bar with
+    // the values of its ends when colouring by speed or height.
+    bool key = true;
 };
 
 struct RenderOptions {
