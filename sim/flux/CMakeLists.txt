@@ -10,10 +10,12 @@ target_include_directories(granclock_flux_stiff PRIVATE ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(granclock_flux_stiff PRIVATE granclock_system Boost::boost)
 granclock_warnings(granclock_flux_stiff)
 
+find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(granclock_flux src/model.cpp src/integrate.cpp src/attractor.cpp src/settings.cpp
                            src/files.cpp src/diagram.cpp
                            $<TARGET_OBJECTS:granclock_flux_stiff>)
 target_include_directories(granclock_flux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granclock_flux PUBLIC granclock_system granclock_scene nlohmann_json::nlohmann_json
-                                     PRIVATE Boost::boost granclock_hdf5 granclock_files)
+                                     PRIVATE Boost::boost Eigen3::Eigen granclock_hdf5
+                                             granclock_files)
 granclock_warnings(granclock_flux)

@@ -2,6 +2,8 @@
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -222,16 +224,17 @@ std::optional<State> newton(const FluxModel& model, State n, double scale) {
     for (int iteration = 0; iteration < 60; ++iteration) {
         const State f = model.rates(n);
         const Matrix J = model.jacobian(n);
-        const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-        if (det == 0 || !std::isfinite(det)) return std::nullopt;
-        State step{(-f[0] * J[1][1] + f[1] * J[0][1]) / det,
-                   (-f[1] * J[0][0] + f[0] * J[1][0]) / det};
-        const double length = std::hypot(step[0], step[1]);
+        Eigen::Matrix2d jacobian;
+        jacobian << J[0][0], J[0][1], J[1][0], J[1][1];
+        const Eigen::FullPivLU<Eigen::Matrix2d> lu(jacobian);
+        if (!lu.isInvertible()) return std::nullopt;
+        const Eigen::Vector2d step = lu.solve(Eigen::Vector2d(-f[0], -f[1]));
+        const double length = step.norm();
         if (!std::isfinite(length)) return std::nullopt;
         const double limit = 0.1; // never jump across the square
         const double shrink = length > limit ? limit / length : 1.0;
         for (int i = 0; i < 2; ++i)
-            n[i] = std::clamp(n[i] + shrink * step[i], 0.0, 1.0);
+            n[i] = std::clamp(n[i] + shrink * step(i), 0.0, 1.0);
         if (length < 1e-14) break;
     }
     const State f = model.rates(n);
