@@ -188,9 +188,67 @@ DataToDevice draw_orbit(cairo_t* cr, TextPainter& text, const Style& style, Rect
     return map;
 }
 
+namespace {
+
+// The small spheres' nullcline dashed, the large ones' dash-dotted (Fig. 3).
+void set_nullcline_style(cairo_t* cr, const Style& style, int species) {
+    const double w = style.line_width;
+    const double dashed[] = {6 * w, 3.5 * w};
+    const double dash_dot[] = {6 * w, 2.5 * w, 1.2 * w, 2.5 * w};
+    cairo_set_line_width(cr, style.line_width * 1.5);
+    if (species == 0)
+        cairo_set_dash(cr, dashed, 2, 0);
+    else
+        cairo_set_dash(cr, dash_dot, 4, 0);
+}
+
+// A fixed point: a filled disc when stable, an open one when not.
+void mark_fixed_point(cairo_t* cr, const Style& style, Point p, bool stable) {
+    cairo_new_path(cr);
+    cairo_arc(cr, p.x, p.y, style.font_size * 0.35, 0, 2 * M_PI);
+    set_gray(cr, stable ? 0 : 1);
+    cairo_fill_preserve(cr);
+    set_gray(cr, 0);
+    cairo_set_line_width(cr, style.line_width);
+    cairo_stroke(cr);
+}
+
+// What the line styles and markers mean, in two rows above the plane's right corner.
+void draw_flow_legend(cairo_t* cr, TextPainter& text, const Style& style, const Rect& area) {
+    const std::string labels[] = {"d<i>n</i><sub>1r</sub>/d<i>t</i> = 0",
+                                  "d<i>n</i><sub>2r</sub>/d<i>t</i> = 0", "stable", "unstable"};
+    const double sample = style.font_size * 2.2, gap = style.font_size * 0.5;
+    const double spacing = style.font_size * 1.4, row = text.size("0").y;
+    for (int line = 0; line < 2; ++line) {
+        const int first = 2 * line;
+        double x = area.x + area.width - 2 * (sample + gap) - spacing - text.size(labels[first]).x -
+                   text.size(labels[first + 1]).x;
+        const double y = area.y - row * (2.1 - 1.05 * line) + 0.25 * row;
+        for (int k = first; k < first + 2; ++k) {
+            if (k < 2) {
+                cairo_save(cr);
+                set_nullcline_style(cr, style, k);
+                cairo_move_to(cr, x, y);
+                cairo_line_to(cr, x + sample, y);
+                cairo_stroke(cr);
+                cairo_restore(cr);
+            } else {
+                mark_fixed_point(cr, style, {x + 0.5 * sample, y}, k == 2);
+            }
+            set_gray(cr, 0);
+            text.draw(labels[k], x + sample + gap, y, Anchor::MiddleLeft);
+            x += sample + gap + text.size(labels[k]).x + spacing;
+        }
+    }
+}
+
+} // namespace
+
 DataToDevice draw_flow_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
                             const FlowPlot& diagram) {
-    const DataToDevice map = draw_axes(cr, text, style, outer, fraction_plane(diagram.title));
+    AxesSpec spec = fraction_plane(diagram.title);
+    spec.top_reserve = text.size("0").y * 2.2; // the legend's two rows
+    const DataToDevice map = draw_axes(cr, text, style, outer, spec);
     cairo_save(cr);
     clip_to(cr, map.area);
     cairo_set_line_width(cr, style.line_width * 0.8);
@@ -214,32 +272,22 @@ DataToDevice draw_flow_plot(cairo_t* cr, TextPainter& text, const Style& style, 
     for (const auto& track : diagram.trajectories)
         stroke_polyline(cr, map, track);
     set_gray(cr, 0);
-    const double w = style.line_width;
-    const double dashed[] = {6 * w, 3.5 * w};
-    const double dash_dot[] = {6 * w, 2.5 * w, 1.2 * w, 2.5 * w};
-    cairo_set_line_width(cr, style.line_width * 1.5);
-    cairo_set_dash(cr, dashed, 2, 0);
-    for (const auto& line : diagram.small_nullcline)
-        stroke_polyline(cr, map, line);
-    cairo_set_dash(cr, dash_dot, 4, 0);
-    for (const auto& line : diagram.large_nullcline)
-        stroke_polyline(cr, map, line);
+    for (int species = 0; species < 2; ++species) {
+        set_nullcline_style(cr, style, species);
+        for (const auto& line : species == 0 ? diagram.small_nullcline : diagram.large_nullcline)
+            stroke_polyline(cr, map, line);
+    }
     cairo_set_dash(cr, nullptr, 0, 0);
     for (const auto& point : diagram.fixed_points) {
         const Point p = map(point.at.x, point.at.y);
-        cairo_new_path(cr);
-        cairo_arc(cr, p.x, p.y, style.font_size * 0.35, 0, 2 * M_PI);
-        set_gray(cr, point.stable ? 0 : 1);
-        cairo_fill_preserve(cr);
-        set_gray(cr, 0);
-        cairo_set_line_width(cr, style.line_width);
-        cairo_stroke(cr);
+        mark_fixed_point(cr, style, p, point.stable);
         char* label = g_markup_escape_text(point.label.c_str(), -1);
         text.draw(std::string("<b>") + label + "</b>", p.x + style.font_size * 0.5,
                   p.y - style.font_size * 0.5, Anchor::MiddleLeft);
         g_free(label);
     }
     cairo_restore(cr);
+    draw_flow_legend(cr, text, style, map.area);
     return map;
 }
 
