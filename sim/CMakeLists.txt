@@ -9,3 +9,4 @@ add_subdirectory(flux)     # the paper's flux model (ODEs) beside the simulator
 add_subdirectory(interrupt) # Ctrl-C as a request for a clean stop (runs and movies)
 add_subdirectory(analysis)  # the state a count series shows (HOM, ASC, OSC, ...)
 add_subdirectory(run)       # the one run loop: trajectories, samplers, runs into run files
+add_subdirectory(sweep)     # sweeps: points, their runs, the results table

@@ -1,7 +1,8 @@
 # The one thin command-line program on top of the libraries.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp)
+set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp cmd_sweep.cpp sweep_local.cpp
+                sweep_slurm.cpp)
 if(GRANCLOCK_WITH_RENDER)
   list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp run_media.cpp)
 else()
@@ -12,7 +13,8 @@ add_executable(granclock ${cli_sources})
 set_target_properties(granclock PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(granclock PRIVATE granclock_run granclock_engine granclock_scene
                                         granclock_runfile granclock_flux granclock_interrupt
-                                        granclock_analysis nlohmann_json::nlohmann_json
+                                        granclock_analysis granclock_sweep granclock_files
+                                        nlohmann_json::nlohmann_json
                                         CLI11::CLI11)
 if(GRANCLOCK_WITH_RENDER)
   target_compile_definitions(granclock PRIVATE GRANCLOCK_WITH_RENDER=1)

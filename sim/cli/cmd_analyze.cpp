@@ -12,24 +12,35 @@ namespace granclock::cli {
 std::string describe(const PopulationSummary& s) {
     char line[320];
     const SpeciesSummary &small = s.species[kSmall], &large = s.species[kLarge];
-    std::snprintf(
-        line, sizeof line,
-        "state %s%s over t in [%.0f, %.0f]: n_1l mean %.2f (%.2f..%.2f), n_2l mean "
-        "%.2f (%.2f..%.2f)",
-        s.state.c_str(),
-        s.period > 0 ? (", period " + std::to_string(static_cast<long>(s.period))).c_str() : "",
-        s.from, s.to, small.mean, small.low, small.high, large.mean, large.low, large.high);
-    return line;
+    std::snprintf(line, sizeof line,
+                  "state %s over t in [%.0f, %.0f]: n_1l mean %.2f (%.2f..%.2f), n_2l mean "
+                  "%.2f (%.2f..%.2f)",
+                  s.state.c_str(), s.from, s.to, small.mean, small.low, small.high, large.mean,
+                  large.low, large.high);
+    std::string text = line;
+    if (s.period > 0) {
+        std::snprintf(line, sizeof line, "; period %.0f +- %.0f", s.period, s.period_error);
+        text += line;
+    }
+    if (!s.reason.empty()) text += "; " + s.reason;
+    return text;
 }
 
 nlohmann::json to_json(const PopulationSummary& s) {
-    nlohmann::json out{{"state", s.state}, {"period", s.period}, {"from", s.from}, {"to", s.to}};
+    nlohmann::json out{
+        {"state", s.state},
+        {"reason", s.reason},
+        {"period", s.period},
+        {"period_error", s.period_error},
+        {"oscillations", s.oscillations},
+        {"from", s.from},
+        {"to", s.to},
+        {"orbit", {{"branch", s.orbit.branch}, {"branch_share", s.orbit.branch_share}}}};
     for (int i = 0; i < 2; ++i) {
         const SpeciesSummary& sp = s.species[i];
-        out[i == kSmall ? "small" : "large"] = {{"mean_left", sp.mean},
-                                                {"low_left", sp.low},
-                                                {"high_left", sp.high},
-                                                {"crossings", sp.crossings}};
+        out[i == kSmall ? "small" : "large"] = {
+            {"mean_left", sp.mean}, {"min_left", sp.min},   {"max_left", sp.max},
+            {"low_left", sp.low},   {"high_left", sp.high}, {"crossings", sp.crossings}};
     }
     return out;
 }
@@ -37,7 +48,7 @@ nlohmann::json to_json(const PopulationSummary& s) {
 void register_analyze(CLI::App& app, Command& chosen) {
     struct Flags {
         std::string run;
-        double transient = 0.2;
+        StateRules rules;
         bool json = false;
     };
     auto flags = std::make_shared<Flags>();
@@ -45,8 +56,14 @@ void register_analyze(CLI::App& app, Command& chosen) {
         "analyze", "The state a run shows (HOM, ASC, OSC, d-OSC, s-HOM) and its period, from "
                    "its count series (docs/states.md)");
     analyze->add_option("run", flags->run, "run file (.h5)")->required();
-    analyze->add_option("--transient", flags->transient, "share of the run left out at the start")
+    analyze
+        ->add_option("--transient", flags->rules.transient,
+                     "share of the run left out at the start")
         ->check(CLI::Range(0.0, 0.95));
+    analyze
+        ->add_option("--min-periods", flags->rules.min_periods,
+                     "full oscillations needed to call OSC or d-OSC (default 15)")
+        ->check(CLI::Range(1, 1000));
     analyze->add_flag("--json", flags->json, "print one JSON object");
     analyze->callback([&chosen, flags] {
         chosen = [flags] {
@@ -55,7 +72,7 @@ void register_analyze(CLI::App& app, Command& chosen) {
             if (counts.size() < 20)
                 throw InputError(flags->run + ": " + std::to_string(counts.size()) +
                                  " count samples; at least 20 are needed (output.count_interval)");
-            const PopulationSummary summary = summarize_populations(counts, flags->transient);
+            const PopulationSummary summary = summarize_populations(counts, flags->rules);
             if (flags->json)
                 std::printf("%s\n", to_json(summary).dump(2).c_str());
             else

@@ -13,6 +13,7 @@ using Command = std::function<int()>;
 void register_run(CLI::App& app, Command& chosen);
 void register_model(CLI::App& app, Command& chosen);
 void register_analyze(CLI::App& app, Command& chosen);
+void register_sweep(CLI::App& app, Command& chosen);
 #ifdef GRANCLOCK_WITH_RENDER
 void register_render(CLI::App& app, Command& chosen); // render, check-frame
 void register_plot(CLI::App& app, Command& chosen);

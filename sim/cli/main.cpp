@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     cli::register_run(app, chosen);
     cli::register_model(app, chosen);
     cli::register_analyze(app, chosen);
+    cli::register_sweep(app, chosen);
 #ifdef GRANCLOCK_WITH_RENDER
     cli::register_render(app, chosen);
     cli::register_plot(app, chosen);

@@ -43,23 +43,85 @@ int crossings(const std::vector<double>& x, const std::vector<double>& t, std::v
     return count;
 }
 
-std::string classify(const std::array<SpeciesSummary, 2>& s) {
-    const SpeciesSummary &small = s[kSmall], &large = s[kLarge];
+// No sphere went through the hole in the whole run (transient included): a frozen
+// packing, or a gas too weakly shaken to reach the hole (e = 0.1, V_b = 0.01). The
+// populations then say nothing about HOM or ASC.
+bool no_exchange(const std::vector<Counts>& series) {
+    return std::all_of(series.begin(), series.end(), [&](const Counts& c) {
+        return c.left == series.front().left && c.right == series.front().right;
+    });
+}
+
+OrbitSummary orbit_of(const std::vector<double>& smooth_large_left) {
+    const auto left = std::count_if(smooth_large_left.begin(), smooth_large_left.end(),
+                                    [](double v) { return v > 0.5; });
+    const auto n = static_cast<double>(smooth_large_left.size());
+    const double left_share = static_cast<double>(left) / n;
+    // n_2r = 1 - n_2l: large ones mostly left means the orbit's lower branch.
+    return {std::max(left_share, 1 - left_share), left_share >= 0.5 ? "large left" : "large right"};
+}
+
+void classify(PopulationSummary& s, const StateRules& rules) {
+    const SpeciesSummary &small = s.species[kSmall], &large = s.species[kLarge];
     const bool small_swings = small.swing() > 0.4 && small.crossings >= 4;
     const bool large_swings = large.swing() > 0.5 && large.crossings >= 4;
-    if (small_swings && large_swings) return "OSC";
-    if (small_swings && large.asymmetry() > 0.2) return "d-OSC";
-    if (small.asymmetry() > 0.2 && large.asymmetry() > 0.2) return "ASC";
-    if (small.asymmetry() < 0.1 && small.swing() < 0.3 && large.asymmetry() > 0.25) return "s-HOM";
-    if (small.asymmetry() < 0.1 && small.swing() < 0.3 && large.asymmetry() < 0.15) return "HOM";
-    return "undetermined";
+    // d-OSC by the paper's definition: most large spheres stay in one compartment (the
+    // orbit keeps to one branch) while most small ones swap.
+    const bool one_branch = large.asymmetry() > 0.2 && s.orbit.branch_share >= 0.9;
+    std::string oscillating;
+    if (small_swings && large_swings)
+        oscillating = "OSC";
+    else if (small_swings && one_branch)
+        oscillating = "d-OSC";
+    if (!oscillating.empty()) {
+        if (s.oscillations >= rules.min_periods) {
+            s.state = oscillating;
+            s.reason = std::to_string(s.oscillations) + " full oscillations";
+        } else {
+            s.reason = oscillating + "-like, but " + std::to_string(s.oscillations) +
+                       " full oscillations seen and " + std::to_string(rules.min_periods) +
+                       " needed";
+        }
+        return;
+    }
+    s.period = s.period_error = 0; // a period only where the populations oscillate
+    if (small_swings) {
+        s.reason = "small spheres swing, large ones neither swing with them nor keep to one "
+                   "compartment (on their usual side " +
+                   std::to_string(static_cast<int>(100 * s.orbit.branch_share)) + "% of the time)";
+    } else if (small.asymmetry() > 0.2 && large.asymmetry() > 0.2) {
+        s.state = "ASC";
+    } else if (small.asymmetry() < 0.1 && small.swing() < 0.3 && large.asymmetry() > 0.25) {
+        s.state = "s-HOM";
+    } else if (small.asymmetry() < 0.1 && small.swing() < 0.3 && large.asymmetry() < 0.15) {
+        s.state = "HOM";
+    } else {
+        s.reason = "the populations match no state's rule (docs/states.md)";
+    }
+}
+
+// The mean period between upward crossings and its standard error.
+void set_period(PopulationSummary& s, const std::vector<double>& upward) {
+    s.oscillations = upward.size() >= 2 ? static_cast<int>(upward.size()) - 1 : 0;
+    if (s.oscillations == 0) return;
+    s.period = (upward.back() - upward.front()) / s.oscillations;
+    if (s.oscillations < 2) return;
+    double sum = 0;
+    for (std::size_t i = 1; i < upward.size(); ++i)
+        sum += (upward[i] - upward[i - 1] - s.period) * (upward[i] - upward[i - 1] - s.period);
+    s.period_error = std::sqrt(sum / (s.oscillations - 1) / s.oscillations);
 }
 
 } // namespace
 
-PopulationSummary summarize_populations(const std::vector<Counts>& series, double transient) {
+PopulationSummary summarize_populations(const std::vector<Counts>& series,
+                                        const StateRules& rules) {
     PopulationSummary summary;
-    if (series.size() < 20) return summary;
+    if (series.size() < 20) {
+        summary.reason = "fewer than 20 count samples";
+        return summary;
+    }
+    const double transient = rules.transient;
     const double t0 = series.front().time, t1 = series.back().time;
     summary.from = t0 + transient * (t1 - t0);
     summary.to = t1;
@@ -82,15 +144,23 @@ PopulationSummary summarize_populations(const std::vector<Counts>& series, doubl
         for (double v : n[s])
             sum += v;
         out.mean = sum / static_cast<double>(n[s].size());
+        const auto [min, max] = std::minmax_element(n[s].begin(), n[s].end());
+        out.min = *min;
+        out.max = *max;
         out.low = percentile(smooth, 0.05);
         out.high = percentile(smooth, 0.95);
         std::vector<double> up;
         out.crossings = crossings(smooth, t, up);
         if (s == kSmall) upward = up;
+        if (s == kLarge) summary.orbit = orbit_of(smooth);
     }
-    summary.state = classify(summary.species);
-    if ((summary.state == "OSC" || summary.state == "d-OSC") && upward.size() >= 2)
-        summary.period = (upward.back() - upward.front()) / static_cast<double>(upward.size() - 1);
+    if (no_exchange(series)) {
+        summary.state = "no exchange";
+        summary.reason = "no sphere went through the hole in the whole run";
+        return summary;
+    }
+    set_period(summary, upward);
+    classify(summary, rules);
     return summary;
 }
 

@@ -313,6 +313,48 @@ std::string Dataset::read_text(const Group& parent, const std::string& name) {
     });
 }
 
+void Dataset::write_texts(const Group& parent, const std::string& name,
+                          const std::vector<std::string>& values) {
+    const std::string path = parent.path_of(name);
+    std::size_t width = 1;
+    for (const auto& v : values)
+        width = std::max(width, v.size());
+    std::string buffer(values.size() * width, '\0');
+    for (std::size_t i = 0; i < values.size(); ++i)
+        buffer.replace(i * width, values[i].size(), values[i]);
+    Handle type = text_type(width, parent.file(), path);
+    const std::vector<hsize_t> shape{values.size()};
+    Handle space = simple_space(shape, shape, parent.file(), path);
+    Handle dataset = own(H5Dcreate2(parent.id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                    H5P_DEFAULT, H5P_DEFAULT),
+                         H5Dclose, parent.file(), path, "cannot create the dataset");
+    if (!values.empty())
+        check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()),
+              parent.file(), path, "cannot write the dataset");
+}
+
+std::vector<std::string> Dataset::read_texts(const Group& parent, const std::string& name) {
+    const Dataset dataset = open(parent, name);
+    Handle stored = own(H5Dget_type(dataset.handle_.get()), H5Tclose, parent.file(), dataset.path_,
+                        "cannot read the dataset's type");
+    if (H5Tget_class(stored.get()) != H5T_STRING || H5Tis_variable_str(stored.get()) != 0 ||
+        dataset.shape_.size() != 1)
+        dataset.fail("is not a column of fixed-length strings");
+    const std::size_t width = H5Tget_size(stored.get());
+    std::string buffer(dataset.rows() * width, '\0');
+    Handle type = text_type(width, parent.file(), dataset.path_);
+    if (dataset.rows() > 0)
+        check(H5Dread(dataset.handle_.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                      buffer.data()),
+              parent.file(), dataset.path_, "cannot read the dataset");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < dataset.rows(); ++i) {
+        const std::string cell = buffer.substr(i * width, width);
+        out.push_back(cell.substr(0, cell.find('\0')));
+    }
+    return out;
+}
+
 Dataset Dataset::open(const Group& parent, const std::string& name) {
     const std::string path = parent.path_of(name);
     return Dataset(own(H5Dopen2(parent.id(), name.c_str(), H5P_DEFAULT), H5Dclose, parent.file(),

@@ -117,6 +117,10 @@ class Dataset {
     // A single string (no size limit, unlike an attribute's).
     static void write_text(const Group& parent, const std::string& name, const std::string& value);
     static std::string read_text(const Group& parent, const std::string& name);
+    // A column of strings: fixed-length, as long as the longest (h5py reads them as bytes).
+    static void write_texts(const Group& parent, const std::string& name,
+                            const std::vector<std::string>& values);
+    static std::vector<std::string> read_texts(const Group& parent, const std::string& name);
     static Dataset open(const Group& parent, const std::string& name);
 
     hsize_t rows() const { return shape_.empty() ? 0 : shape_[0]; }

@@ -1,0 +1,39 @@
+// The two places a sweep runs: a pool of worker processes on this machine, or a Slurm
+// job array (one array task per point). Both run each point as
+// `granclock sweep SWEEP.toml --point K` in its own process.
+#pragma once
+
+#include "granclock/sweep.hpp"
+
+#include <string>
+#include <vector>
+
+namespace granclock::cli {
+
+// This program's own path, for the processes and job scripts that run the points.
+std::string own_executable();
+
+// The points with no whole outcome yet, or with a failed one (they run again).
+std::vector<int> points_to_run(const Sweep& sweep);
+
+// Runs the points left with `jobs` workers, then writes the results table. Exit code 0
+// when every point finished, 1 when some failed or the sweep was interrupted.
+int run_local_sweep(const Sweep& sweep, int jobs, bool quiet);
+
+struct SlurmOptions {
+    std::string partition;
+    std::string time_limit;
+    std::vector<std::string> extra; // further sbatch options, e.g. "--account=phys"
+};
+
+// The job script of the points left (what --dry-run prints).
+std::string slurm_job_script(const Sweep& sweep, const SlurmOptions& options);
+// Submits it with sbatch and remembers the job id in the sweep folder.
+int submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options);
+// Where the array stands; gathers the table when no task is left.
+int slurm_sweep_status(const Sweep& sweep);
+
+// Gathers every point's outcome into the results table; returns how many points have one.
+std::size_t gather_results(const Sweep& sweep);
+
+} // namespace granclock::cli

@@ -1,0 +1,192 @@
+// The local pool of a sweep: one process per point, at most `jobs` at a time, so that a
+// crash or a kill takes only its point down; that point is recorded as failed.
+#include "sweep_commands.hpp"
+
+#include "granclock/atomic_file.hpp"
+#include "granclock/errors.hpp"
+#include "granclock/interrupt.hpp"
+#include "granclock/sweep_results.hpp"
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+namespace granclock::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// Starts `granclock sweep FILE --point K` with its output in the point's log. The worker
+// dies with the sweep (a sweep killed outright leaves no orphans running on).
+pid_t start_worker(const Sweep& sweep, int index) {
+    const SweepPoint& point_of_sweep = sweep.points[static_cast<std::size_t>(index)];
+    const std::string log = point_log_path(sweep, point_of_sweep);
+    make_parent_folders(log);
+    discard_file(point_result_path(sweep, point_of_sweep)); // a failed outcome of an earlier try
+    const std::string exe = own_executable(), point = std::to_string(index);
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid < 0) throw RunError(std::string("cannot start a worker: ") + std::strerror(errno));
+    if (pid > 0) return pid;
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+    }
+    execl(exe.c_str(), exe.c_str(), "sweep", sweep.file.c_str(), "--point", point.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+}
+
+std::string last_line(const std::string& path) {
+    std::ifstream in(path);
+    std::string line, last;
+    while (std::getline(in, line))
+        if (!line.empty()) last = line;
+    return last;
+}
+
+// A worker that ended without writing its outcome: crashed or killed.
+void record_lost_worker(const Sweep& sweep, int index, int status) {
+    const SweepPoint& point = sweep.points[static_cast<std::size_t>(index)];
+    PointResult result;
+    result.index = index;
+    result.name = point.name;
+    if (WIFSIGNALED(status)) {
+        result.exit_status = 128 + WTERMSIG(status);
+        result.message = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) +
+                         " (" + strsignal(WTERMSIG(status)) + ")";
+    } else {
+        result.exit_status = WEXITSTATUS(status);
+        result.message = "exit status " + std::to_string(result.exit_status) + ": " +
+                         last_line(point_log_path(sweep, point));
+    }
+    write_point_result(point_result_path(sweep, point), result);
+}
+
+class ProgressLine {
+  public:
+    ProgressLine(const Sweep& sweep, int jobs, bool quiet)
+        : sweep_(sweep), jobs_(jobs), quiet_(quiet), terminal_(isatty(STDERR_FILENO)) {}
+
+    void finished_one(double seconds) { ++finished_, wall_ += seconds; }
+
+    // "done, running, failed, left and time left" on stderr and in progress.txt.
+    void show(int done, int running, int failed, int left) {
+        const double per_point = finished_ > 0 ? wall_ / finished_ : 0;
+        const double seconds_left = per_point * (left + 0.5 * running) / jobs_;
+        char line[200];
+        std::snprintf(
+            line, sizeof line, "sweep %s: %d done, %d running, %d failed, %d left; %s",
+            sweep_.file.c_str(), done, running, failed, left,
+            finished_ > 0
+                ? ("about " + std::to_string(std::lround(seconds_left / 60)) + " min left").c_str()
+                : "time left not known yet");
+        if (line == last_) return;
+        last_ = line;
+        write_atomically(sweep_.folder + "/progress.txt", [&](const std::string& partial) {
+            std::ofstream(partial) << line << "\n";
+        });
+        if (quiet_) return;
+        std::fprintf(stderr, terminal_ ? "\r%s   " : "%s\n", line);
+    }
+    void done() {
+        if (!quiet_ && terminal_) std::fprintf(stderr, "\n");
+    }
+
+  private:
+    const Sweep& sweep_;
+    int jobs_;
+    bool quiet_, terminal_;
+    int finished_ = 0;
+    double wall_ = 0;
+    std::string last_;
+};
+
+} // namespace
+
+std::string own_executable() {
+    return fs::read_symlink("/proc/self/exe").string();
+}
+
+std::vector<int> points_to_run(const Sweep& sweep) {
+    std::vector<int> out;
+    for (const auto& point : sweep.points) {
+        const auto result = read_point_result(point_result_path(sweep, point));
+        if (!result || !result->ok) out.push_back(point.index);
+    }
+    return out;
+}
+
+std::size_t gather_results(const Sweep& sweep) {
+    std::vector<PointResult> results;
+    for (const auto& point : sweep.points)
+        if (auto result = read_point_result(point_result_path(sweep, point)))
+            results.push_back(std::move(*result));
+    write_results_table(sweep, results);
+    return results.size();
+}
+
+int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
+    const std::vector<int> todo = points_to_run(sweep);
+    const int total = static_cast<int>(sweep.points.size());
+    int failed = 0;
+    std::size_t next = 0;
+    std::map<pid_t, std::pair<int, Clock::time_point>> running; // pid -> point, start
+    ProgressLine progress(sweep, jobs, quiet);
+    const InterruptGuard interrupt_guard;
+    bool stopping = false;
+    while (next < todo.size() || !running.empty()) {
+        if (interrupted() && !stopping) {
+            stopping = true; // each worker saves its run at the next boundary and exits
+            for (const auto& [pid, point] : running)
+                kill(pid, SIGTERM);
+        }
+        while (!stopping && next < todo.size() && static_cast<int>(running.size()) < jobs)
+            running[start_worker(sweep, todo[next])] = {todo[next], Clock::now()}, ++next;
+        int status = 0;
+        const pid_t pid = waitpid(-1, &status, WNOHANG);
+        if (pid <= 0) {
+            progress.show(total - static_cast<int>(todo.size()) + static_cast<int>(next) -
+                              static_cast<int>(running.size()) - failed,
+                          static_cast<int>(running.size()), failed,
+                          static_cast<int>(todo.size() - next));
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            continue;
+        }
+        const auto [index, start] = running.at(pid);
+        running.erase(pid);
+        const SweepPoint& point = sweep.points[static_cast<std::size_t>(index)];
+        auto result = read_point_result(point_result_path(sweep, point));
+        if (!result && !stopping) {
+            record_lost_worker(sweep, index, status);
+            result = read_point_result(point_result_path(sweep, point));
+        }
+        if (result && !result->ok) ++failed;
+        if (result)
+            progress.finished_one(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    progress.done();
+    const std::size_t gathered = gather_results(sweep);
+    if (!quiet)
+        std::printf("granclock: sweep %s: %zu of %d points have an outcome, %d failed; table in "
+                    "%s/results.h5 and results.csv\n",
+                    sweep.file.c_str(), gathered, total, failed, sweep.folder.c_str());
+    return stopping || failed > 0 ? 1 : 0;
+}
+
+} // namespace granclock::cli

@@ -1,0 +1,170 @@
+// A sweep as one Slurm job array: one array task per point left, each running
+// `granclock sweep SWEEP.toml --point K`; --status reads the queue and the points'
+// outcome files, and gathers the table once no task is left.
+#include "sweep_commands.hpp"
+
+#include "granclock/atomic_file.hpp"
+#include "granclock/errors.hpp"
+#include "granclock/sweep_results.hpp"
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace granclock::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string job_id_path(const Sweep& sweep) {
+    return sweep.folder + "/slurm/job-id";
+}
+
+// "0-3,7,9-10": the array's task ids.
+std::string array_ranges(const std::vector<int>& ids) {
+    std::string out;
+    for (std::size_t i = 0; i < ids.size();) {
+        std::size_t j = i;
+        while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1)
+            ++j;
+        if (!out.empty()) out += ',';
+        out += std::to_string(ids[i]);
+        if (j > i) out.append("-").append(std::to_string(ids[j]));
+        i = j + 1;
+    }
+    return out;
+}
+
+std::string quoted(const std::string& text) {
+    std::string out = "'";
+    for (char c : text)
+        out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+struct Command {
+    int status = -1;
+    std::string output; // stdout and stderr
+};
+
+Command run_command(const std::string& command) {
+    Command result;
+    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    if (pipe == nullptr) return result;
+    char buffer[4096];
+    for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+        result.output.append(buffer, n);
+    const int status = pclose(pipe);
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+std::string trimmed(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        text.pop_back();
+    return text;
+}
+
+// Array task id -> its Slurm state (PENDING, RUNNING, ...), for the tasks still queued.
+std::map<int, std::string> queued_tasks(const std::string& job) {
+    const Command squeue = run_command("squeue -h -r -j " + job + " -o '%K %T'");
+    std::map<int, std::string> tasks;
+    if (squeue.status != 0) {
+        // A job that left the queue is no error: its tasks are done.
+        if (squeue.output.find("Invalid job id") != std::string::npos) return tasks;
+        throw RunError("squeue -j " + job + " failed: " + trimmed(squeue.output));
+    }
+    std::istringstream lines(squeue.output);
+    std::string id, state;
+    while (lines >> id >> state)
+        if (id.find_first_not_of("0123456789") == std::string::npos) tasks[std::stoi(id)] = state;
+    return tasks;
+}
+
+} // namespace
+
+std::string slurm_job_script(const Sweep& sweep, const SlurmOptions& options) {
+    const std::vector<int> points = points_to_run(sweep);
+    if (points.empty())
+        throw InputError(sweep.file + ": every point has an outcome already; nothing to submit");
+    const fs::path folder = fs::absolute(sweep.folder);
+    std::ostringstream script;
+    script << "#!/bin/bash\n"
+           << "#SBATCH --job-name=granclock-" << fs::path(sweep.file).stem().string() << "\n"
+           << "#SBATCH --array=" << array_ranges(points) << "\n"
+           << "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n"
+           << "#SBATCH --output=" << (folder / "logs" / "slurm-%A_%a.log").string() << "\n";
+    if (!options.partition.empty()) script << "#SBATCH --partition=" << options.partition << "\n";
+    if (!options.time_limit.empty()) script << "#SBATCH --time=" << options.time_limit << "\n";
+    for (const auto& extra : options.extra)
+        script << "#SBATCH " << extra << "\n";
+    // The sweep file names its folder relative to where it was submitted from.
+    script << "cd " << quoted(fs::current_path().string()) << "\n"
+           << "exec " << quoted(own_executable()) << " sweep " << quoted(sweep.file)
+           << " --point \"$SLURM_ARRAY_TASK_ID\"\n";
+    return script.str();
+}
+
+int submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options) {
+    const std::string script_path = sweep.folder + "/slurm/job.sh";
+    const std::string script = slurm_job_script(sweep, options);
+    write_atomically(script_path,
+                     [&](const std::string& partial) { std::ofstream(partial) << script; });
+    const Command sbatch = run_command("sbatch --parsable " + quoted(script_path));
+    const std::string job = trimmed(sbatch.output.substr(0, sbatch.output.find(';')));
+    if (sbatch.status != 0 || job.empty() ||
+        job.find_first_not_of("0123456789") != std::string::npos)
+        throw RunError("sbatch " + script_path + " failed: " + trimmed(sbatch.output));
+    write_atomically(job_id_path(sweep),
+                     [&](const std::string& partial) { std::ofstream(partial) << job << "\n"; });
+    std::printf("granclock: submitted job array %s (%zu tasks); follow it with: granclock sweep "
+                "%s --status\n",
+                job.c_str(), points_to_run(sweep).size(), sweep.file.c_str());
+    return 0;
+}
+
+int slurm_sweep_status(const Sweep& sweep) {
+    std::ifstream in(job_id_path(sweep));
+    std::string job;
+    if (!(in >> job))
+        throw InputError(sweep.file + ": no job array submitted for this sweep (" +
+                         job_id_path(sweep) + " is missing); submit it with --slurm");
+    const std::map<int, std::string> queued = queued_tasks(job);
+    int done = 0, failed = 0, running = 0, pending = 0, lost = 0;
+    for (const auto& point : sweep.points) {
+        const auto result = read_point_result(point_result_path(sweep, point));
+        const auto task = queued.find(point.index);
+        if (task != queued.end()) {
+            (task->second == "RUNNING" ? running : pending) += 1;
+        } else if (result) {
+            (result->ok ? done : failed) += 1;
+        } else {
+            ++lost; // not queued, no outcome: the task ended before it wrote one
+        }
+    }
+    std::printf("sweep %s, job %s: %d done, %d running, %d pending, %d failed, %d without an "
+                "outcome\n",
+                sweep.file.c_str(), job.c_str(), done, running, pending, failed, lost);
+    if (running + pending > 0) return 0;
+    for (const auto& point : sweep.points) {
+        const std::string path = point_result_path(sweep, point);
+        if (read_point_result(path)) continue;
+        PointResult result;
+        result.index = point.index;
+        result.name = point.name;
+        result.exit_status = 1;
+        result.message = "the Slurm task ended without an outcome (see " + sweep.folder +
+                         "/logs/slurm-" + job + "_" + std::to_string(point.index) + ".log)";
+        write_point_result(path, result);
+    }
+    gather_results(sweep);
+    std::printf("granclock: the array is done; table in %s/results.h5 and results.csv\n",
+                sweep.folder.c_str());
+    return failed + lost > 0 ? 1 : 0;
+}
+
+} // namespace granclock::cli

@@ -1,0 +1,18 @@
+// One point of a sweep run to its end: the run resumed from its checkpoint when a
+// partial run file is there, skipped when the finished one is, then analysed; its
+// outcome file written. Both `granclock sweep` workers and Slurm array tasks run this.
+#pragma once
+
+#include "granclock/sweep_results.hpp"
+
+#include <functional>
+#include <optional>
+
+namespace granclock {
+
+// Nothing when a stop was requested (the run stays resumable). A run that fails
+// (RunError) or whose scene is refused (InputError) gives a failed result, recorded too.
+std::optional<PointResult> run_point(const Sweep& sweep, const SweepPoint& point,
+                                     const std::function<bool()>& stop_requested);
+
+} // namespace granclock

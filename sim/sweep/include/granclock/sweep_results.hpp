@@ -1,0 +1,56 @@
+// The outcome of each point of a sweep, kept as one JSON file per point while the sweep
+// runs, and gathered into the results table (HDF5 and CSV) with the replicas of each
+// grid point combined into a majority state (docs/sweeps.md).
+#pragma once
+
+#include "granclock/populations.hpp"
+#include "granclock/sweep.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace granclock {
+
+struct PointResult {
+    int index = 0;
+    std::string name;
+    bool ok = false;     // the run finished and was analysed
+    int exit_status = 0; // of the point's process (or 128 + signal)
+    std::string message; // what ended a failed point, or the analysis's reason
+    PopulationSummary summary;
+    double simulated_time = 0;
+    double wall_seconds = 0; // of the session that finished the run
+    std::uint64_t events = 0;
+};
+
+// A point's outcome file: written atomically, so a point either has a whole one or none.
+void write_point_result(const std::string& path, const PointResult& result);
+// The point's outcome, or nothing when its file is missing or unreadable.
+std::optional<PointResult> read_point_result(const std::string& path);
+
+// The replicas of one grid point, combined.
+struct CellResult {
+    int cell = 0;
+    std::vector<std::pair<std::string, double>> parameters; // the grid axes only
+    std::string state;    // the majority state; "undetermined" on a tie or with no votes
+    double agreement = 0; // share of the replicas that voted for it
+    int replicas = 0;     // runs at this grid point
+    int failed = 0;       // of which failed (they do not vote)
+    double period = 0;    // mean period of the replicas in the majority state (0: none)
+    double period_error = 0;
+    std::string votes; // e.g. "OSC 3, HOM 1"
+};
+
+std::vector<CellResult> combine_replicas(const Sweep& sweep,
+                                         const std::vector<PointResult>& results);
+
+// results.csv (one row per point), cells.csv (one per grid point) and results.h5 (both,
+// a dataset per column) in the sweep folder. `results` is in point order.
+void write_results_table(const Sweep& sweep, const std::vector<PointResult>& results);
+
+// The grid points as the results file stores them (for plots).
+std::vector<CellResult> read_cells(const std::string& results_h5);
+
+} // namespace granclock
