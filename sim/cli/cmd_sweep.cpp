@@ -17,6 +17,7 @@ namespace {
 
 struct SweepFlags {
     std::string file;
+    std::string folder;
     int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
     int point = -1;
     bool status = false;
@@ -46,7 +47,8 @@ int run_one_point(const Sweep& sweep, int index) {
 }
 
 int sweep_with(const SweepFlags& flags) {
-    const Sweep sweep = read_sweep(flags.file);
+    Sweep sweep = read_sweep(flags.file);
+    if (!flags.folder.empty()) sweep.folder = flags.folder;
     if (flags.point >= 0) return run_one_point(sweep, flags.point);
     if (flags.status) return slurm_sweep_status(sweep);
     if (flags.slurm && flags.dry_run) {
@@ -56,8 +58,8 @@ int sweep_with(const SweepFlags& flags) {
     if (flags.slurm) return submit_slurm_sweep(sweep, flags.slurm_options);
     if (flags.dry_run) {
         for (int index : points_to_run(sweep))
-            std::printf("%s sweep %s --point %d\n", own_executable().c_str(), sweep.file.c_str(),
-                        index);
+            std::printf("%s sweep %s --folder %s --point %d\n", own_executable().c_str(),
+                        sweep.file.c_str(), sweep.folder.c_str(), index);
         return 0;
     }
     return run_local_sweep(sweep, flags.jobs, flags.quiet);
@@ -71,6 +73,8 @@ void register_sweep(CLI::App& app, Command& chosen) {
         "sweep", "Run a base scene at every point of a grid of scene keys, on this machine or "
                  "as a Slurm job array, and gather a results table (docs/sweeps.md)");
     sweep->add_option("sweep", flags->file, "sweep file (TOML)")->required();
+    sweep->add_option("--folder", flags->folder,
+                      "the sweep folder (default: the file's folder key)");
     sweep->add_option("--jobs", flags->jobs, "worker processes on this machine (default: cores)")
         ->check(CLI::Range(1, 1024));
     sweep

@@ -47,8 +47,8 @@ pid_t start_worker(const Sweep& sweep, int index) {
         dup2(fd, STDERR_FILENO);
         close(fd);
     }
-    execl(exe.c_str(), exe.c_str(), "sweep", sweep.file.c_str(), "--point", point.c_str(),
-          static_cast<char*>(nullptr));
+    execl(exe.c_str(), exe.c_str(), "sweep", sweep.file.c_str(), "--folder", sweep.folder.c_str(),
+          "--point", point.c_str(), static_cast<char*>(nullptr));
     _exit(127);
 }
 
@@ -150,7 +150,7 @@ int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
     ProgressLine progress(sweep, jobs, quiet);
     const InterruptGuard interrupt_guard;
     bool stopping = false;
-    while (next < todo.size() || !running.empty()) {
+    while ((!stopping && next < todo.size()) || !running.empty()) {
         if (interrupted() && !stopping) {
             stopping = true; // each worker saves its run at the next boundary and exits
             for (const auto& [pid, point] : running)
@@ -165,7 +165,7 @@ int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
                               static_cast<int>(running.size()) - failed,
                           static_cast<int>(running.size()), failed,
                           static_cast<int>(todo.size() - next));
-            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            std::this_thread::sleep_for(std::chrono::milliseconds(500));
             continue;
         }
         const auto [index, start] = running.at(pid);

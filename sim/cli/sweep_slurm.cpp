@@ -104,8 +104,8 @@ std::string slurm_job_script(const Sweep& sweep, const SlurmOptions& options) {
         script << "#SBATCH " << extra << "\n";
     // The sweep file names its folder relative to where it was submitted from.
     script << "cd " << quoted(fs::current_path().string()) << "\n"
-           << "exec " << quoted(own_executable()) << " sweep " << quoted(sweep.file)
-           << " --point \"$SLURM_ARRAY_TASK_ID\"\n";
+           << "exec " << quoted(own_executable()) << " sweep " << quoted(sweep.file) << " --folder "
+           << quoted(sweep.folder) << " --point \"$SLURM_ARRAY_TASK_ID\"\n";
     return script.str();
 }
 
@@ -114,6 +114,7 @@ int submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options) {
     const std::string script = slurm_job_script(sweep, options);
     write_atomically(script_path,
                      [&](const std::string& partial) { std::ofstream(partial) << script; });
+    fs::create_directories(sweep.folder + "/logs"); // Slurm makes no folders for its logs
     const Command sbatch = run_command("sbatch --parsable " + quoted(script_path));
     const std::string job = trimmed(sbatch.output.substr(0, sbatch.output.find(';')));
     if (sbatch.status != 0 || job.empty() ||

@@ -14,11 +14,12 @@ namespace {
 
 // Counts of 380 small and 20 large spheres whose left fractions follow f(t), each sample
 // drawn binomially so that the noise is that of a real run.
-std::vector<Counts> series(std::function<std::array<double, 2>(double)> fraction) {
+std::vector<Counts> series(std::function<std::array<double, 2>(double)> fraction,
+                           double duration = 60000) {
     std::mt19937_64 rng(4);
     const std::array<int, 2> total{380, 20};
     std::vector<Counts> out;
-    for (double t = 0; t <= 60000; t += 5) {
+    for (double t = 0; t <= duration; t += 5) {
         Counts c;
         c.time = t;
         const auto f = fraction(t);
@@ -36,14 +37,42 @@ double wave(double t, double period, double phase) {
     return 0.5 + 0.4 * std::sin(2 * std::numbers::pi * t / period + phase);
 }
 
+// A square wave between `low` and `high`, `high_share` of each period at `high`: large
+// spheres that now and then change sides together.
+double square(double t, double period, double high_share, double low, double high) {
+    return std::fmod(t, period) < high_share * period ? high : low;
+}
+
 } // namespace
 
-TEST_CASE("oscillating populations are OSC with their period", "[populations]") {
+TEST_CASE("oscillating populations are OSC with their period, once 15 are seen", "[populations]") {
+    // 48 000 analysed time units hold 19 periods of 2500.
+    const auto s = summarize_populations(series([](double t) {
+        return std::array{wave(t, 2500, 0), wave(t, 2500, -1.5)};
+    }));
+    CHECK(s.state == "OSC");
+    CHECK(s.period == Approx(2500).epsilon(0.03));
+    CHECK(s.oscillations >= 18);
+    CHECK(s.period_error < 0.03 * s.period);
+    CHECK(s.species[kSmall].min < 0.15);
+    CHECK(s.species[kSmall].max > 0.85);
+}
+
+TEST_CASE("too few oscillations are undetermined, with how many were seen", "[populations]") {
+    // 48 000 analysed time units hold 6.4 periods of 7500: too few to call it.
     const auto s = summarize_populations(series([](double t) {
         return std::array{wave(t, 7500, 0), wave(t, 7500, -1.5)};
     }));
-    CHECK(s.state == "OSC");
-    CHECK(s.period == Approx(7500).epsilon(0.03));
+    CHECK(s.state == "undetermined");
+    CHECK((s.oscillations == 5 || s.oscillations == 6));
+    CHECK(s.reason.find("OSC-like") != std::string::npos);
+    CHECK(s.period == Approx(7500).epsilon(0.05));
+    // The same series with a lower bar is OSC.
+    CHECK(summarize_populations(series([](double t) {
+                                    return std::array{wave(t, 7500, 0), wave(t, 7500, -1.5)};
+                                }),
+                                {0.2, 5})
+              .state == "OSC");
 }
 
 TEST_CASE("steady states: HOM, ASC and s-HOM", "[populations]") {
@@ -60,8 +89,46 @@ TEST_CASE("steady states: HOM, ASC and s-HOM", "[populations]") {
 
 TEST_CASE("small spheres oscillating over parked large ones are d-OSC", "[populations]") {
     const auto s = summarize_populations(series([](double t) {
-        return std::array{wave(t, 4000, 0), 0.85};
+        return std::array{wave(t, 2000, 0), 0.85};
     }));
     CHECK(s.state == "d-OSC");
-    CHECK(s.period == Approx(4000).epsilon(0.03));
+    CHECK(s.period == Approx(2000).epsilon(0.03));
+    CHECK(s.orbit.branch == "large left");
+    CHECK(s.orbit.branch_share > 0.99);
+    // Parked on the right: the orbit's other branch, the same state.
+    const auto right = summarize_populations(series([](double t) {
+        return std::array{wave(t, 2000, 0), 0.12};
+    }));
+    CHECK(right.state == "d-OSC");
+    CHECK(right.orbit.branch == "large right");
+}
+
+TEST_CASE("large spheres that leave their branch a quarter of the time are not d-OSC",
+          "[populations]") {
+    // Mean n_2l = 0.75 * 0.9 + 0.25 * 0.45 = 0.79, as asymmetric as a parked d-OSC and
+    // too small a swing for OSC, but the orbit visits both branches: a quarter of the
+    // time most large spheres are on the right.
+    const auto s = summarize_populations(series([](double t) {
+        return std::array{wave(t, 2000, 0), square(t, 9000, 0.75, 0.45, 0.9)};
+    }));
+    CHECK(s.species[kLarge].asymmetry() > 0.2);
+    CHECK(s.orbit.branch_share < 0.9); // about 0.8 in the analysed window
+    CHECK(s.state == "undetermined");
+}
+
+TEST_CASE("a run in which no sphere reaches the hole is 'no exchange', not HOM", "[populations]") {
+    std::vector<Counts> frozen;
+    for (double t = 0; t <= 2000; t += 10) {
+        Counts c;
+        c.time = t;
+        c.left = {190, 10};
+        c.right = {190, 10};
+        frozen.push_back(c);
+    }
+    const auto s = summarize_populations(frozen);
+    CHECK(s.state == "no exchange");
+    CHECK(s.period == 0);
+    // One sphere through the hole once is an exchange: then the rules decide (HOM here).
+    frozen[100].left[kSmall] = 189, frozen[100].right[kSmall] = 191;
+    CHECK(summarize_populations(frozen).state == "HOM");
 }
