@@ -180,6 +180,8 @@ int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
         if (result)
             progress.finished_one(std::chrono::duration<double>(Clock::now() - start).count());
     }
+    progress.show(total - static_cast<int>(todo.size()) + static_cast<int>(next) - failed, 0,
+                  failed, static_cast<int>(todo.size() - next));
     progress.done();
     const std::size_t gathered = gather_results(sweep);
     if (!quiet)

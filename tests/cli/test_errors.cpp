@@ -80,7 +80,8 @@ TEST_CASE("plot refuses --flow without the model and a run without counts", "[cl
 TEST_CASE("granclock --help lists every subcommand", "[cli]") {
     const Result r = run_granclock("--help");
     CHECK(r.exit_code == 0);
-    for (const char* command : {"run", "model", "render", "check-frame", "plot"}) {
+    for (const char* command :
+         {"run", "model", "analyze", "sweep", "render", "check-frame", "plot"}) {
         INFO(command);
         CHECK(r.out.find(std::string("\n  ") + command + " ") != std::string::npos);
     }
