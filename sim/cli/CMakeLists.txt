@@ -4,7 +4,7 @@ find_package(nlohmann_json REQUIRED)
 set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp cmd_sweep.cpp sweep_local.cpp
                 sweep_slurm.cpp)
 if(GRANCLOCK_WITH_RENDER)
-  list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp run_media.cpp)
+  list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp phase_figure.cpp run_media.cpp)
 else()
   list(APPEND cli_sources run_media_none.cpp)
 endif()

@@ -3,6 +3,7 @@
 //   plot --model SCENE --flow F [--counts F] [--orbit F]  Fig. 3 and Fig. 2(b) of the model
 #include "commands.hpp"
 #include "model_scene.hpp"
+#include "phase_figure.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux_io.hpp"
@@ -25,7 +26,7 @@ struct PlotArgs {
     std::string model_scene;
     std::vector<std::string> sets;
     std::optional<double> D, vb;
-    std::string counts, orbit, flow; // output files
+    std::string counts, orbit, flow, phase_diagram; // output files
     std::optional<double> from, to;
 };
 
@@ -198,7 +199,19 @@ int plot_model(const PlotArgs& a) {
     return 0;
 }
 
+// Fig. 5 from a sweep's results file, with the model of its base scene (or --model's).
+int plot_phase_diagram(const PlotArgs& a) {
+    if (a.run_file.empty())
+        throw InputError("plot: --phase-diagram draws a sweep; give its results.h5");
+    if (!a.counts.empty() || !a.orbit.empty() || !a.flow.empty() || !a.sets.empty() || a.D || a.vb)
+        throw InputError("plot: --phase-diagram goes with a results file only (and --model)");
+    save_phase_figure(a.phase_diagram, phase_figure_of(a.run_file, a.model_scene));
+    std::printf("wrote %s\n", a.phase_diagram.c_str());
+    return 0;
+}
+
 int plot_command(const PlotArgs& a) {
+    if (!a.phase_diagram.empty()) return plot_phase_diagram(a);
     if (a.run_file.empty() == a.model_scene.empty())
         throw InputError("plot: give a RUN file or --model SCENE (one of them)");
     if (a.counts.empty() && a.orbit.empty() && a.flow.empty())
@@ -216,7 +229,7 @@ void register_plot(CLI::App& app, Command& chosen) {
     CLI::App* plot = app.add_subcommand(
         "plot", "the paper's figures as PDF, SVG or PNG (by extension): count series (Fig. 2), "
                 "orbit (Fig. 4b) of a run or of the flux model, flow diagram (Fig. 3)");
-    plot->add_option("run", args->run_file, "run file (.h5) with counts");
+    plot->add_option("run", args->run_file, "run file (.h5) with counts, or a sweep's results.h5");
     plot->add_option("--model", args->model_scene,
                      "draw the flux model of this scene (TOML) instead of a run");
     plot->add_option("--set", args->sets, "model: override a scene key, e.g. drive.vb=0.8")
@@ -226,6 +239,9 @@ void register_plot(CLI::App& app, Command& chosen) {
     plot->add_option("--counts", args->counts, "n_{i,sigma}(t) plot (Fig. 2)");
     plot->add_option("--orbit", args->orbit, "the orbit in the n_1r-n_2r plane (Fig. 4b)");
     plot->add_option("--flow", args->flow, "model: flow diagram (Fig. 3)");
+    plot->add_option("--phase-diagram", args->phase_diagram,
+                     "sweep results (results.h5): states over phi2 and V_b beside the flux "
+                     "model's over phi2 and D, and the periods (Fig. 5)");
     plot->add_option("--from", args->from, "first time shown (counts, orbit)");
     plot->add_option("--to", args->to, "last time shown (counts, orbit)");
     plot->callback([&chosen, args] { chosen = [args] { return plot_command(*args); }; });

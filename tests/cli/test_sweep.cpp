@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 using namespace granclock;
@@ -169,4 +170,31 @@ TEST_CASE("analyze calls a run in which no sphere reaches the hole 'no exchange'
     CHECK(report["state"] == "no exchange");
     const auto counts = RunReader(run).counts();
     CHECK(counts.front().left == counts.back().left); // by the run itself, not only the label
+}
+
+TEST_CASE("plot --phase-diagram draws a sweep's results beside the model", "[cli][sweep]") {
+    const std::string sweep =
+        write_sweep("phases.toml", 200, "\"drive.vb\" = [0.4, 0.5]\nphi2 = [0.05, 0.3]",
+                    "\"initial.seed\" = [1, 2]");
+    REQUIRE(run_granclock("sweep '" + sweep + "' --jobs 2 --quiet").exit_code == 0);
+    const std::string results = in_scratch("phases") + "/results.h5";
+    const std::string model = std::string(GRANCLOCK_SOURCE_DIR) + "/scenes/fig5-point.toml";
+    const std::map<std::string, std::string> magic{
+        {".pdf", "%PDF"}, {".svg", "<?xml"}, {".png", "\x89PNG"}};
+    for (const auto& [extension, start] : magic) {
+        const std::string figure = in_scratch("fig5" + extension);
+        const Result r = run_granclock("plot '" + results + "' --phase-diagram '" + figure +
+                                       "' --model '" + model + "'");
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        CHECK(read_file(figure).rfind(start, 0) == 0);
+    }
+    // A sweep without a phi2 axis has no phase diagram: one line naming what is missing.
+    const std::string flat = write_sweep("flat.toml", 200, kGrid, "\"initial.seed\" = [1]");
+    REQUIRE(run_granclock("sweep '" + flat + "' --quiet").exit_code == 0);
+    const Result r = run_granclock("plot '" + in_scratch("flat") +
+                                   "/results.h5' --phase-diagram '" + in_scratch("flat.pdf") + "'");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("no phi2") != std::string::npos);
+    CHECK_FALSE(fs::exists(in_scratch("flat.pdf")));
 }

@@ -137,7 +137,7 @@ Image PlotCanvas::to_image() const {
 
 namespace {
 
-using Drawing = std::function<void(cairo_t*, plot::TextPainter&, const plot::Style&, Rect)>;
+using plot::Drawing;
 
 constexpr double kPngDpi = 300;
 
@@ -182,7 +182,9 @@ void draw_figure(const std::string& kind, const std::string& partial, FigureSize
         throw RunError(partial + ": cannot write the plot: " + cairo_status_to_string(status));
 }
 
-void save_figure(const std::string& path, FigureSize size, const Drawing& drawing) {
+} // namespace
+
+void plot::save_figure(const std::string& path, FigureSize size, const Drawing& drawing) {
     const std::string kind = std::filesystem::path(path).extension().string();
     if (kind != ".pdf" && kind != ".svg" && kind != ".png")
         throw InputError(path + ": plot files are .pdf, .svg or .png, not '" + kind + "'");
@@ -192,27 +194,23 @@ void save_figure(const std::string& path, FigureSize size, const Drawing& drawin
         path, [&](const std::string& partial) { draw_figure(kind, partial, size, drawing); });
 }
 
-} // namespace
-
 void save_count_plot(const std::string& path, const CountSeries& series,
                      const CountPlotOptions& options, FigureSize size) {
-    save_figure(path, size,
-                [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-                    plot::draw_count_plot(cr, text, style, area, series, options);
-                });
+    plot::save_figure(
+        path, size, [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+            plot::draw_count_plot(cr, text, style, area, series, options);
+        });
 }
 void save_orbit(const std::string& path, const CountSeries& series, const OrbitPlotOptions& options,
                 FigureSize size) {
-    save_figure(path, size,
-                [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-                    plot::draw_orbit(cr, text, style, area, series, options);
-                });
+    plot::save_figure(path, size,
+                      [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style,
+                          Rect area) { plot::draw_orbit(cr, text, style, area, series, options); });
 }
 void save_flow_plot(const std::string& path, const FlowPlot& diagram, FigureSize size) {
-    save_figure(path, size,
-                [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
-                    plot::draw_flow_plot(cr, text, style, area, diagram);
-                });
+    plot::save_figure(path, size,
+                      [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style,
+                          Rect area) { plot::draw_flow_plot(cr, text, style, area, diagram); });
 }
 
 } // namespace granclock

@@ -7,6 +7,7 @@
 #include <cairo.h>
 #include <pango/pangocairo.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,5 +68,12 @@ DataToDevice draw_orbit(cairo_t* cr, TextPainter& text, const Style& style, Rect
                         const CountSeries& series, const OrbitPlotOptions& options);
 DataToDevice draw_flow_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
                             const FlowPlot& diagram);
+
+// Writes a figure file (PDF, SVG or PNG by the extension of `path`) drawn by `drawing`
+// into the whole page; InputError for another extension.
+using Drawing = std::function<void(cairo_t*, TextPainter&, const Style&, Rect)>;
+void save_figure(const std::string& path, FigureSize size, const Drawing& drawing);
+
+void stroke_polyline(cairo_t* cr, const DataToDevice& map, const Polyline& line);
 
 } // namespace granclock::plot

@@ -103,17 +103,6 @@ void draw_arrow(cairo_t* cr, Point from, Point to, double head) {
     cairo_fill(cr);
 }
 
-void stroke_polyline(cairo_t* cr, const DataToDevice& map, const Polyline& line) {
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const Point p = map(line[i].x, line[i].y);
-        if (i == 0)
-            cairo_move_to(cr, p.x, p.y);
-        else
-            cairo_line_to(cr, p.x, p.y);
-    }
-    cairo_stroke(cr);
-}
-
 AxesSpec fraction_plane(const std::string& title) {
     AxesSpec spec;
     spec.x_label = "<i>n</i><sub>1r</sub>";
@@ -241,6 +230,17 @@ DataToDevice draw_flow_plot(cairo_t* cr, TextPainter& text, const Style& style, 
     }
     cairo_restore(cr);
     return map;
+}
+
+void stroke_polyline(cairo_t* cr, const DataToDevice& map, const Polyline& line) {
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const Point p = map(line[i].x, line[i].y);
+        if (i == 0)
+            cairo_move_to(cr, p.x, p.y);
+        else
+            cairo_line_to(cr, p.x, p.y);
+    }
+    cairo_stroke(cr);
 }
 
 } // namespace granclock::plot

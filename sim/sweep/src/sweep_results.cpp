@@ -8,6 +8,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
@@ -290,12 +291,27 @@ void write_results_table(const Sweep& sweep, const std::vector<PointResult>& res
     });
 }
 
+namespace {
+
+h5::Group open_results(const std::string& results_h5) {
+    if (!std::filesystem::exists(results_h5))
+        throw InputError(results_h5 + ": no such results file");
+    h5::Group file = h5::Group::open_file(results_h5, false);
+    if (!file.contains("cells") || !file.has_attribute("scene"))
+        throw InputError(results_h5 + ": not a sweep's results file (granclock sweep writes them)");
+    return file;
+}
+
+} // namespace
+
+std::string results_scene(const std::string& results_h5) {
+    const h5::QuietErrors quiet;
+    return open_results(results_h5).text("scene");
+}
+
 std::vector<CellResult> read_cells(const std::string& results_h5) {
     const h5::QuietErrors quiet;
-    const h5::Group file = h5::Group::open_file(results_h5, false);
-    if (!file.contains("cells"))
-        throw InputError(results_h5 + ": not a sweep's results file (no cells group)");
-    const h5::Group group = file.open_group("cells");
+    const h5::Group group = open_results(results_h5).open_group("cells");
     const auto number_column = [&](const std::string& name) {
         return h5::Dataset::open(group, name).read_all<double>();
     };

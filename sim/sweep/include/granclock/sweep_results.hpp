@@ -50,7 +50,8 @@ std::vector<CellResult> combine_replicas(const Sweep& sweep,
 // a dataset per column) in the sweep folder. `results` is in point order.
 void write_results_table(const Sweep& sweep, const std::vector<PointResult>& results);
 
-// The grid points as the results file stores them (for plots).
+// The grid points as the results file stores them (for plots), and its base scene.
 std::vector<CellResult> read_cells(const std::string& results_h5);
+std::string results_scene(const std::string& results_h5);
 
 } // namespace granclock

@@ -1,0 +1,49 @@
+// The paper's Fig. 5 and its companions on one page: the states of a sweep over two
+// parameters (one marker per state, paler where the replicas disagreed) beside the flux
+// model's states over the same phi2 and D with its Hopf line, and below them the period
+// against the control parameter of each. PDF, SVG or PNG by the file's extension.
+#pragma once
+
+#include "granclock/plot.hpp"
+
+#include <string>
+#include <vector>
+
+namespace granclock {
+
+struct StateMark {
+    Point at;
+    std::string state;    // OSC, d-OSC, s-HOM, ASC, HOM, no exchange, undetermined
+    double agreement = 1; // share of the replicas in this state: the marker's opacity
+};
+
+struct StateMap {
+    std::vector<StateMark> marks;
+    std::vector<Polyline> lines; // e.g. the Hopf line, dashed
+    std::string line_label;      // its legend entry (Pango markup)
+    std::string x_label, y_label, title;
+};
+
+struct PeriodCurve {
+    std::string label;          // e.g. "φ<sub>2</sub> = 0.05"
+    std::vector<Point> points;  // (control parameter, period)
+    std::vector<double> errors; // of each period; empty: none drawn
+};
+
+struct PeriodPlot {
+    std::vector<PeriodCurve> curves;
+    std::string x_label, y_label, title;
+};
+
+struct PhaseFigure {
+    StateMap simulation, model;
+    PeriodPlot simulation_period, model_period;
+};
+
+// The states a marker can show, in legend order.
+const std::vector<std::string>& state_names();
+
+void save_phase_figure(const std::string& path, const PhaseFigure& figure,
+                       FigureSize size = {612, 540});
+
+} // namespace granclock

@@ -1,0 +1,230 @@
+#include "granclock/phase_plot.hpp"
+
+#include "drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace granclock {
+namespace {
+
+using namespace plot;
+
+enum class Shape { Disc, Triangle, Square, Cross, Ring, Dot, Diamond };
+
+struct StateStyle {
+    std::string state;
+    Shape shape;
+    double r, g, b;
+};
+
+// One marker a state, as in the paper's Fig. 5; the colours tell them apart on screen,
+// the shapes in print.
+const std::vector<StateStyle>& state_styles() {
+    static const std::vector<StateStyle> styles{
+        {"OSC", Shape::Disc, 0.85, 0.1, 0.1},           {"d-OSC", Shape::Triangle, 0.95, 0.55, 0.0},
+        {"s-HOM", Shape::Square, 0.1, 0.35, 0.85},      {"ASC", Shape::Cross, 0.1, 0.55, 0.2},
+        {"HOM", Shape::Ring, 0.15, 0.15, 0.15},         {"no exchange", Shape::Dot, 0.4, 0.4, 0.4},
+        {"undetermined", Shape::Diamond, 0.6, 0.6, 0.6}};
+    return styles;
+}
+
+const StateStyle& style_of(const std::string& state) {
+    for (const auto& s : state_styles())
+        if (s.state == state) return s;
+    return state_styles().back();
+}
+
+void draw_mark(cairo_t* cr, const Style& style, Point p, const std::string& state, double alpha) {
+    const StateStyle& s = style_of(state);
+    const double r = style.font_size * 0.42;
+    cairo_set_source_rgba(cr, s.r, s.g, s.b, std::clamp(alpha, 0.25, 1.0));
+    cairo_set_line_width(cr, style.line_width * 1.3);
+    cairo_new_path(cr);
+    switch (s.shape) {
+    case Shape::Disc:
+        cairo_arc(cr, p.x, p.y, r, 0, 2 * M_PI);
+        cairo_fill(cr);
+        break;
+    case Shape::Triangle:
+        cairo_move_to(cr, p.x, p.y - 1.15 * r);
+        cairo_line_to(cr, p.x + r, p.y + 0.75 * r);
+        cairo_line_to(cr, p.x - r, p.y + 0.75 * r);
+        cairo_close_path(cr);
+        cairo_fill(cr);
+        break;
+    case Shape::Square:
+        cairo_rectangle(cr, p.x - 0.85 * r, p.y - 0.85 * r, 1.7 * r, 1.7 * r);
+        cairo_fill(cr);
+        break;
+    case Shape::Cross:
+        cairo_move_to(cr, p.x - r, p.y - r);
+        cairo_line_to(cr, p.x + r, p.y + r);
+        cairo_move_to(cr, p.x - r, p.y + r);
+        cairo_line_to(cr, p.x + r, p.y - r);
+        cairo_stroke(cr);
+        break;
+    case Shape::Ring:
+        cairo_arc(cr, p.x, p.y, 0.85 * r, 0, 2 * M_PI);
+        cairo_stroke(cr);
+        break;
+    case Shape::Dot:
+        cairo_arc(cr, p.x, p.y, 0.35 * r, 0, 2 * M_PI);
+        cairo_fill(cr);
+        break;
+    case Shape::Diamond:
+        cairo_move_to(cr, p.x, p.y - r);
+        cairo_line_to(cr, p.x + r, p.y);
+        cairo_line_to(cr, p.x, p.y + r);
+        cairo_line_to(cr, p.x - r, p.y);
+        cairo_close_path(cr);
+        cairo_stroke(cr);
+        break;
+    }
+}
+
+struct Bounds {
+    double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+    double y_min = x_min, y_max = -x_min;
+    void add(Point p) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+        x_min = std::min(x_min, p.x), x_max = std::max(x_max, p.x);
+        y_min = std::min(y_min, p.y), y_max = std::max(y_max, p.y);
+    }
+    // A margin of `share` of the span on each side (one unit around a single value).
+    AxesSpec axes(double share, bool from_zero_y) const {
+        AxesSpec spec;
+        if (!std::isfinite(x_min)) return spec;
+        const double dx = x_max > x_min ? share * (x_max - x_min) : 1;
+        const double dy = y_max > y_min ? share * (y_max - y_min) : 1;
+        spec.x_min = x_min - dx, spec.x_max = x_max + dx;
+        spec.y_min = from_zero_y ? 0 : y_min - dy, spec.y_max = y_max + dy;
+        return spec;
+    }
+};
+
+void draw_state_map(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                    const StateMap& map) {
+    Bounds bounds;
+    for (const auto& m : map.marks)
+        bounds.add(m.at);
+    AxesSpec spec = bounds.axes(0.08, false);
+    spec.x_label = map.x_label, spec.y_label = map.y_label, spec.title = map.title;
+    const DataToDevice to_device = draw_axes(cr, text, style, outer, spec);
+    cairo_save(cr);
+    clip_to(cr, to_device.area);
+    const double w = style.line_width;
+    const double dashed[] = {6 * w, 3.5 * w};
+    cairo_set_dash(cr, dashed, 2, 0);
+    cairo_set_line_width(cr, 1.5 * w);
+    set_gray(cr, 0);
+    for (const auto& line : map.lines)
+        stroke_polyline(cr, to_device, line);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    for (const auto& m : map.marks)
+        draw_mark(cr, style, to_device(m.at.x, m.at.y), m.state, m.agreement);
+    cairo_restore(cr);
+    if (!map.line_label.empty()) { // legend of the line, inside the top left corner
+        const Rect& a = to_device.area;
+        const double y = a.y + style.font_size;
+        cairo_set_dash(cr, dashed, 2, 0);
+        set_gray(cr, 0);
+        cairo_move_to(cr, a.x + 0.5 * style.font_size, y);
+        cairo_line_to(cr, a.x + 2.5 * style.font_size, y);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        text.draw(map.line_label, a.x + 3 * style.font_size, y, Anchor::MiddleLeft);
+    }
+}
+
+void curve_colour(cairo_t* cr, std::size_t k, std::size_t count) {
+    const double shade = count > 1 ? static_cast<double>(k) / static_cast<double>(count - 1) : 0;
+    cairo_set_source_rgb(cr, 0.1 + 0.8 * shade, 0.2, 0.9 - 0.8 * shade); // blue to red
+}
+
+void draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                      const PeriodPlot& plot) {
+    Bounds bounds;
+    for (const auto& c : plot.curves)
+        for (std::size_t i = 0; i < c.points.size(); ++i) {
+            const double e = i < c.errors.size() ? c.errors[i] : 0;
+            bounds.add({c.points[i].x, c.points[i].y + e});
+        }
+    AxesSpec spec = bounds.axes(0.08, true);
+    spec.x_label = plot.x_label, spec.y_label = plot.y_label, spec.title = plot.title;
+    const DataToDevice map = draw_axes(cr, text, style, outer, spec);
+    if (plot.curves.empty())
+        text.draw("<i>no oscillating state</i>", map.area.x + 0.5 * map.area.width,
+                  map.area.y + 0.5 * map.area.height, Anchor::Center);
+    cairo_save(cr);
+    clip_to(cr, map.area);
+    cairo_set_line_width(cr, style.line_width * 1.2);
+    for (std::size_t k = 0; k < plot.curves.size(); ++k) {
+        const PeriodCurve& c = plot.curves[k];
+        curve_colour(cr, k, plot.curves.size());
+        stroke_polyline(cr, map, c.points);
+        for (std::size_t i = 0; i < c.points.size(); ++i) {
+            const Point p = map(c.points[i].x, c.points[i].y);
+            cairo_arc(cr, p.x, p.y, style.font_size * 0.25, 0, 2 * M_PI);
+            cairo_fill(cr);
+            if (i < c.errors.size() && c.errors[i] > 0) {
+                const Point lo = map(c.points[i].x, c.points[i].y - c.errors[i]);
+                const Point hi = map(c.points[i].x, c.points[i].y + c.errors[i]);
+                cairo_move_to(cr, lo.x, lo.y);
+                cairo_line_to(cr, hi.x, hi.y);
+                cairo_stroke(cr);
+            }
+        }
+    }
+    cairo_restore(cr);
+    for (std::size_t k = 0; k < plot.curves.size(); ++k) { // legend, top right
+        curve_colour(cr, k, plot.curves.size());
+        const double y = map.area.y + (1.0 + 1.3 * static_cast<double>(k)) * style.font_size;
+        const double x = map.area.x + map.area.width - 0.5 * style.font_size;
+        cairo_arc(cr, x, y, style.font_size * 0.25, 0, 2 * M_PI);
+        cairo_fill(cr);
+        text.draw(plot.curves[k].label, x - 0.6 * style.font_size, y, Anchor::MiddleRight);
+    }
+}
+
+// A row of every state's marker and name across the top of the page.
+void draw_state_legend(cairo_t* cr, TextPainter& text, const Style& style, Rect area) {
+    double x = area.x + style.font_size;
+    const double y = area.y + 0.5 * area.height;
+    for (const auto& s : state_styles()) {
+        draw_mark(cr, style, {x, y}, s.state, 1);
+        x += 0.8 * style.font_size;
+        text.draw(s.state, x, y, Anchor::MiddleLeft);
+        x += text.size(s.state).x + 1.6 * style.font_size;
+    }
+    text.draw("(paler: fewer replicas agree)", x, y, Anchor::MiddleLeft);
+}
+
+} // namespace
+
+const std::vector<std::string>& state_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (const auto& s : state_styles())
+            out.push_back(s.state);
+        return out;
+    }();
+    return names;
+}
+
+void save_phase_figure(const std::string& path, const PhaseFigure& figure, FigureSize size) {
+    plot::save_figure(
+        path, size, [&](cairo_t* cr, TextPainter& text, const Style& style, Rect page) {
+            const double legend = 2.2 * style.font_size;
+            draw_state_legend(cr, text, style, {page.x, page.y, page.width, legend});
+            const double w = 0.5 * page.width, h = 0.5 * (page.height - legend);
+            const double top = page.y + legend;
+            draw_state_map(cr, text, style, {page.x, top, w, h}, figure.simulation);
+            draw_state_map(cr, text, style, {page.x + w, top, w, h}, figure.model);
+            draw_period_plot(cr, text, style, {page.x, top + h, w, h}, figure.simulation_period);
+            draw_period_plot(cr, text, style, {page.x + w, top + h, w, h}, figure.model_period);
+        });
+}
+
+} // namespace granclock

@@ -1,0 +1,139 @@
+#include "phase_figure.hpp"
+
+#include "model_scene.hpp"
+
+#include "granclock/errors.hpp"
+#include "granclock/flux.hpp"
+#include "granclock/sweep_results.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace granclock::cli {
+namespace {
+
+const std::string kPhi2 = "<i>φ</i><sub>2</sub>";
+const std::string kVb = "<i>V</i><sub>b</sub>";
+
+// The model's grid: phi2 in steps of 0.025 over the sweep's range, D over [10, 250],
+// where its HOM, OSC and ASC lie for these mixtures.
+constexpr double kPhi2Step = 0.025, kDFrom = 10, kDTo = 250, kDStep = 10;
+
+double parameter(const CellResult& cell, const std::string& name, const std::string& file) {
+    for (const auto& [key, value] : cell.parameters)
+        if (key == name) return value;
+    throw InputError(file +
+                     ": the phase diagram needs the sweep axes phi2 and drive.vb; this "
+                     "sweep has no " +
+                     name);
+}
+
+std::string phi2_label(double phi2) {
+    char text[64];
+    std::snprintf(text, sizeof text, " = %.3g", phi2);
+    return kPhi2 + text;
+}
+
+void add_simulation(PhaseFigure& figure, const std::vector<CellResult>& cells,
+                    const std::string& file) {
+    std::map<double, PeriodCurve> periods; // by phi2
+    for (const CellResult& cell : cells) {
+        const double phi2 = parameter(cell, "phi2", file), vb = parameter(cell, "drive.vb", file);
+        figure.simulation.marks.push_back({{phi2, vb}, cell.state, cell.agreement});
+        if ((cell.state == "OSC" || cell.state == "d-OSC") && cell.period > 0) {
+            PeriodCurve& curve = periods[phi2];
+            curve.label = phi2_label(phi2);
+            curve.points.push_back({vb, cell.period});
+            curve.errors.push_back(cell.period_error);
+        }
+    }
+    for (auto& [phi2, curve] : periods)
+        figure.simulation_period.curves.push_back(std::move(curve));
+    figure.simulation.x_label = figure.model.x_label = kPhi2;
+    figure.simulation.y_label = kVb;
+    figure.simulation.title = "simulation (majority of the replicas)";
+    figure.simulation_period.x_label = kVb;
+    figure.simulation_period.y_label = "period";
+    figure.simulation_period.title = "simulation: period of OSC and d-OSC";
+}
+
+// The window of D where the model may oscillate: from the Hopf point of O to where O
+// turns saddle, or around the coarse grid's OSC points; empty when there is none.
+std::pair<double, double> cycle_window(const flux::Scan& coarse) {
+    if (coarse.hopf_D && coarse.pitchfork_D && *coarse.pitchfork_D > *coarse.hopf_D)
+        return {*coarse.hopf_D, *coarse.pitchfork_D};
+    std::pair<double, double> window{0, 0};
+    for (const auto& point : coarse.points)
+        if (point.attractor.state == flux::Regime::OSC) {
+            if (window.second == 0) window.first = point.D - kDStep;
+            window.second = point.D + kDStep;
+        }
+    return window;
+}
+
+// The model's states at one phi2 over D, its Hopf point, and the periods of its cycles
+// (sampled finely across the window where it may oscillate, too narrow for the grid).
+void add_model_column(PhaseFigure& figure, const ModelScene& base, double phi2,
+                      Polyline& hopf_line) {
+    System system = base.scene.system;
+    const int total = system.particle_count();
+    system.species[kLarge].count = static_cast<int>(std::lround(phi2 * total));
+    system.species[kSmall].count = total - system.species[kLarge].count;
+    const flux::State start = flux::initial_state(base.scene.initial);
+    const flux::Scan coarse = flux::scan(system, flux::ScanVariable::D, kDFrom, kDTo, kDStep, start,
+                                         base.settings.attractor);
+    for (const auto& point : coarse.points)
+        figure.model.marks.push_back({{phi2, point.D}, flux::to_string(point.attractor.state), 1});
+    if (coarse.hopf_D) hopf_line.push_back({phi2, *coarse.hopf_D});
+    const auto [from, to] = cycle_window(coarse);
+    if (to <= from) return;
+    const flux::Scan fine = flux::scan(system, flux::ScanVariable::D, from, to, (to - from) / 12,
+                                       start, base.settings.attractor);
+    PeriodCurve curve{phi2_label(phi2), {}, {}};
+    for (const auto& point : fine.points)
+        if (point.attractor.state == flux::Regime::OSC) {
+            figure.model.marks.push_back({{phi2, point.D}, "OSC", 1});
+            curve.points.push_back({point.D, point.attractor.period});
+        }
+    if (!curve.points.empty()) figure.model_period.curves.push_back(std::move(curve));
+}
+
+void add_model(PhaseFigure& figure, const std::vector<CellResult>& cells, const std::string& scene,
+               const std::string& file) {
+    double low = 1, high = 0;
+    for (const CellResult& cell : cells) {
+        low = std::min(low, parameter(cell, "phi2", file));
+        high = std::max(high, parameter(cell, "phi2", file));
+    }
+    const ModelScene base = load_model_scene(scene, {}, {}, {});
+    Polyline hopf;
+    for (double phi2 = low; phi2 <= high + 1e-9; phi2 += kPhi2Step)
+        add_model_column(figure, base, phi2, hopf);
+    if (hopf.size() == 1) // one phi2 with a Hopf point: a short dash there
+        hopf = {{hopf[0].x - 0.5 * kPhi2Step, hopf[0].y}, {hopf[0].x + 0.5 * kPhi2Step, hopf[0].y}};
+    if (!hopf.empty()) {
+        figure.model.lines.push_back(hopf);
+        figure.model.line_label = "Hopf point of O";
+    }
+    figure.model.y_label =
+        "<i>D</i> = "
+        "16π<i>gh</i>(1−<i>e</i><sup>2</sup>)<sup>2</sup>/<i>v</i><sub>b</sub><sup>2</sup>";
+    figure.model.title = "flux model";
+    figure.model_period.x_label = "<i>D</i>";
+    figure.model_period.y_label = "period";
+    figure.model_period.title = "flux model: period of the limit cycle";
+}
+
+} // namespace
+
+PhaseFigure phase_figure_of(const std::string& results_h5, const std::string& model_scene) {
+    const std::vector<CellResult> cells = read_cells(results_h5);
+    if (cells.empty()) throw InputError(results_h5 + ": the sweep has no grid points with results");
+    PhaseFigure figure;
+    add_simulation(figure, cells, results_h5);
+    add_model(figure, cells, model_scene.empty() ? results_scene(results_h5) : model_scene,
+              results_h5);
+    return figure;
+}
+
+} // namespace granclock::cli
