@@ -101,8 +101,8 @@ TEST_CASE("the base scene is found beside the sweep file and every point is chec
     CHECK(ci.scene == (folder / "ci-small.toml").string());
     CHECK(ci.points.size() == 4);
     const Sweep fig5 = read_sweep((folder / "fig5-phase-diagram-coarse.toml").string());
-    CHECK(fig5.points.size() == 75);
-    CHECK(fig5.cells == 25);
+    CHECK(fig5.points.size() == 120);
+    CHECK(fig5.cells == 40);
     CHECK(fig5.analysis.min_periods == 15);
 }
 
