@@ -106,7 +106,7 @@ TEST_CASE("a sweep killed and run again gives the uninterrupted sweep's table", 
     INFO(done_before << " points were done when the sweep was killed");
     CHECK(done_before < 6);
     const Result again = run_granclock("sweep '" + killed + "' --jobs 2 --quiet");
-    INFO(again.err);
+    INFO(again.err << read_file(folder + "/results.csv"));
     REQUIRE(again.exit_code == 0);
     CHECK(files_ending(folder + "/runs", ".h5.partial") == 0);
 

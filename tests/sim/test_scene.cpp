@@ -24,6 +24,11 @@ void require_refused(const std::string& text, const std::string& key, const std:
     CHECK_THROWS_WITH(read(text, sets), Contains("test.toml") && Contains(key) && Contains(what));
 }
 
+std::string read_text(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 // A scene file as a program reads it: the simulator's tables, the tables of the parts
 // this test does not link (the flux model, the renderer, movies) set aside, and then
 // finish(), which is what refuses a key nobody read.
@@ -52,6 +57,8 @@ TEST_CASE("every scene in scenes/ reads and checks", "[scene]") {
     int n = 0;
     for (const auto& entry : std::filesystem::directory_iterator(GRANCLOCK_SOURCE_DIR "/scenes")) {
         if (entry.path().extension() != ".toml") continue;
+        // Sweep files (docs/sweeps.md) are read by the sweep's tests.
+        if (read_text(entry.path()).find("\n[axes]") != std::string::npos) continue;
         INFO(entry.path());
         CHECK_NOTHROW(read_file(entry.path()));
         // The same reading refuses a misspelt key in the same file, so the check above

@@ -100,6 +100,7 @@ TEST_CASE("the base scene is found beside the sweep file and every point is chec
     const Sweep ci = read_sweep((folder / "ci-sweep.toml").string());
     CHECK(ci.scene == (folder / "ci-small.toml").string());
     CHECK(ci.points.size() == 4);
+    CHECK(read_sweep((folder / "fig5-phase-diagram.toml").string()).points.size() == 273);
     const Sweep fig5 = read_sweep((folder / "fig5-phase-diagram-coarse.toml").string());
     CHECK(fig5.points.size() == 120);
     CHECK(fig5.cells == 40);

@@ -11,9 +11,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A partial run file to go on from: one with a checkpoint that reads back.
+bool resumable(const std::string& partial) {
+    if (!fs::exists(partial)) return false;
+    try {
+        return RunReader(partial).has_checkpoint();
+    } catch (const std::exception&) {
+        return false; // killed while its file was being made
+    }
+}
+
 Run start_run(const Sweep& sweep, const SweepPoint& point, const std::string& path) {
     const std::string partial = partial_path(path);
-    if (fs::exists(partial) && RunReader(partial).has_checkpoint()) return Run::resume(path);
+    if (resumable(partial)) return Run::resume(path);
     discard_file(partial); // killed before its first checkpoint: start again
     SceneReader reader = SceneReader::from_file(sweep.scene, point.assignments);
     RunHeader header;
