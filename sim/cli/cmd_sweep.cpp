@@ -89,7 +89,8 @@ void register_sweep(CLI::App& app, Command& chosen) {
         "--sbatch-option", flags->slurm_options.extra,
         "a further sbatch option for the job script, e.g. --sbatch-option=--account=phys");
     sweep->add_flag("--status", flags->status,
-                    "where the submitted job array stands; gathers the table when it is done");
+                    "where the sweep stands (its job array, if submitted); gathers the table of "
+                    "the points done");
     sweep->add_flag("--dry-run", flags->dry_run,
                     "print the job script (with --slurm) or the worker commands, run nothing");
     sweep->add_flag("--quiet", flags->quiet, "no progress line");

@@ -30,8 +30,11 @@ struct SlurmOptions {
 std::string slurm_job_script(const Sweep& sweep, const SlurmOptions& options);
 // Submits it with sbatch and remembers the job id in the sweep folder.
 int submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options);
-// Where the array stands; gathers the table when no task is left.
+// Where the array stands; gathers the table when no task is left. Without a submitted
+// array: local_sweep_status.
 int slurm_sweep_status(const Sweep& sweep);
+// How many points have an outcome; gathers the table of those so far.
+int local_sweep_status(const Sweep& sweep);
 
 // Gathers every point's outcome into the results table; returns how many points have one.
 std::size_t gather_results(const Sweep& sweep);

@@ -135,10 +135,31 @@ std::vector<int> points_to_run(const Sweep& sweep) {
 std::size_t gather_results(const Sweep& sweep) {
     std::vector<PointResult> results;
     for (const auto& point : sweep.points)
-        if (auto result = read_point_result(point_result_path(sweep, point)))
+        if (auto result = read_point_result(point_result_path(sweep, point))) {
+            // The point is its name; its number is this sweep file's (a grid extended
+            // since the outcome was written numbers its points anew).
+            result->index = point.index;
             results.push_back(std::move(*result));
+        }
     write_results_table(sweep, results);
     return results.size();
+}
+
+int local_sweep_status(const Sweep& sweep) {
+    int done = 0, failed = 0;
+    for (const auto& point : sweep.points)
+        if (const auto result = read_point_result(point_result_path(sweep, point)))
+            (result->ok ? done : failed) += 1;
+    const int left = static_cast<int>(sweep.points.size()) - done - failed;
+    std::printf("sweep %s: %d done, %d failed, %d without an outcome (running or left)\n",
+                sweep.file.c_str(), done, failed, left);
+    if (done + failed > 0) {
+        gather_results(sweep);
+        std::printf("granclock: table of the points done so far in %s/results.h5 and "
+                    "results.csv\n",
+                    sweep.folder.c_str());
+    }
+    return 0;
 }
 
 int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {

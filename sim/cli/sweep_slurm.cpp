@@ -131,9 +131,7 @@ int submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options) {
 int slurm_sweep_status(const Sweep& sweep) {
     std::ifstream in(job_id_path(sweep));
     std::string job;
-    if (!(in >> job))
-        throw InputError(sweep.file + ": no job array submitted for this sweep (" +
-                         job_id_path(sweep) + " is missing); submit it with --slurm");
+    if (!(in >> job)) return local_sweep_status(sweep);
     const std::map<int, std::string> queued = queued_tasks(job);
     int done = 0, failed = 0, running = 0, pending = 0, lost = 0;
     for (const auto& point : sweep.points) {

@@ -92,12 +92,14 @@ struct Bounds {
         x_min = std::min(x_min, p.x), x_max = std::max(x_max, p.x);
         y_min = std::min(y_min, p.y), y_max = std::max(y_max, p.y);
     }
-    // A margin of `share` of the span on each side (one unit around a single value).
+    // Around a single value: a tenth of it (one unit around 0).
+    static double alone(double v) { return v != 0 ? 0.1 * std::abs(v) : 1; }
+    // A margin of `share` of the span on each side.
     AxesSpec axes(double share, bool from_zero_y) const {
         AxesSpec spec;
         if (!std::isfinite(x_min)) return spec;
-        const double dx = x_max > x_min ? share * (x_max - x_min) : 1;
-        const double dy = y_max > y_min ? share * (y_max - y_min) : 1;
+        const double dx = x_max > x_min ? share * (x_max - x_min) : alone(x_min);
+        const double dy = y_max > y_min ? share * (y_max - y_min) : alone(y_min);
         spec.x_min = x_min - dx, spec.x_max = x_max + dx;
         spec.y_min = from_zero_y ? 0 : y_min - dy, spec.y_max = y_max + dy;
         return spec;
