@@ -30,6 +30,7 @@ nlohmann::json to_json(const PopulationSummary& s) {
     nlohmann::json out{
         {"state", s.state},
         {"reason", s.reason},
+        {"looks_like", s.looks_like},
         {"period", s.period},
         {"period_error", s.period_error},
         {"oscillations", s.oscillations},

@@ -24,6 +24,7 @@ struct SweepFlags {
     bool slurm = false;
     bool dry_run = false;
     bool quiet = false;
+    bool reanalyse = false;
     SlurmOptions slurm_options;
 };
 
@@ -50,6 +51,14 @@ int sweep_with(const SweepFlags& flags) {
     Sweep sweep = read_sweep(flags.file);
     if (!flags.folder.empty()) sweep.folder = flags.folder;
     if (flags.point >= 0) return run_one_point(sweep, flags.point);
+    if (flags.reanalyse) {
+        int count = 0;
+        for (const auto& point : sweep.points)
+            count += reanalyse_point(sweep, point) ? 1 : 0;
+        std::printf("granclock: analysed %d finished points again\n", count);
+        gather_results(sweep);
+        return 0;
+    }
     if (flags.status) return slurm_sweep_status(sweep);
     if (flags.slurm && flags.dry_run) {
         std::printf("%s", slurm_job_script(sweep, flags.slurm_options).c_str());
@@ -94,6 +103,9 @@ void register_sweep(CLI::App& app, Command& chosen) {
     sweep->add_flag("--dry-run", flags->dry_run,
                     "print the job script (with --slurm) or the worker commands, run nothing");
     sweep->add_flag("--quiet", flags->quiet, "no progress line");
+    sweep->add_flag("--reanalyse", flags->reanalyse,
+                    "analyse the finished runs again with the sweep's rules of now and gather "
+                    "the table (nothing is run)");
     sweep->callback([&chosen, flags] { chosen = [flags] { return sweep_with(*flags); }; });
 }
 

@@ -39,22 +39,25 @@ void add_simulation(PhaseFigure& figure, const std::vector<CellResult>& cells,
     std::map<double, PeriodCurve> periods; // by phi2
     for (const CellResult& cell : cells) {
         const double phi2 = parameter(cell, "phi2", file), vb = parameter(cell, "drive.vb", file);
-        figure.simulation.marks.push_back({{phi2, vb}, cell.state, cell.agreement});
-        if ((cell.state == "OSC" || cell.state == "d-OSC") && cell.period > 0) {
+        const std::string shown = cell.looks_like.empty() ? cell.state : cell.looks_like + "-like";
+        figure.simulation.marks.push_back({{phi2, vb}, shown, cell.agreement});
+        const bool oscillates = cell.state == "OSC" || cell.state == "d-OSC";
+        if ((oscillates || !cell.looks_like.empty()) && cell.period > 0) {
             PeriodCurve& curve = periods[phi2];
             curve.label = phi2_label(phi2);
             curve.points.push_back({vb, cell.period});
             curve.errors.push_back(cell.period_error);
+            curve.open.push_back(!oscillates);
         }
     }
     for (auto& [phi2, curve] : periods)
         figure.simulation_period.curves.push_back(std::move(curve));
     figure.simulation.x_label = figure.model.x_label = kPhi2;
     figure.simulation.y_label = kVb;
-    figure.simulation.title = "simulation (majority of the replicas)";
+    figure.simulation.title = "simulation: the replicas' majority (paler: less agreement)";
     figure.simulation_period.x_label = kVb;
     figure.simulation_period.y_label = "period";
-    figure.simulation_period.title = "simulation: period of OSC and d-OSC";
+    figure.simulation_period.title = "simulation: period (open: too few periods seen)";
 }
 
 // The window of D where the model may oscillate: from the Hopf point of O to where O
@@ -89,7 +92,7 @@ void add_model_column(PhaseFigure& figure, const ModelScene& base, double phi2,
     if (to <= from) return;
     const flux::Scan fine = flux::scan(system, flux::ScanVariable::D, from, to, (to - from) / 12,
                                        start, base.settings.attractor);
-    PeriodCurve curve{phi2_label(phi2), {}, {}};
+    PeriodCurve curve{phi2_label(phi2), {}, {}, {}};
     for (const auto& point : fine.points)
         if (point.attractor.state == flux::Regime::OSC) {
             figure.model.marks.push_back({{phi2, point.D}, "OSC", 1});

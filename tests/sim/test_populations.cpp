@@ -66,6 +66,7 @@ TEST_CASE("too few oscillations are undetermined, with how many were seen", "[po
     CHECK(s.state == "undetermined");
     CHECK((s.oscillations == 5 || s.oscillations == 6));
     CHECK(s.reason.find("OSC-like") != std::string::npos);
+    CHECK(s.looks_like == "OSC");
     CHECK(s.period == Approx(7500).epsilon(0.05));
     // The same series with a lower bar is OSC.
     CHECK(summarize_populations(series([](double t) {

@@ -58,6 +58,17 @@ TEST_CASE("the majority state of the replicas, with its agreement and period", "
     CHECK(c.parameters[0].first == "drive.vb");
 }
 
+TEST_CASE("undetermined replicas that mostly look like one state say so", "[sweep]") {
+    std::vector<PointResult> results = results_of({"undetermined", "undetermined", "HOM"});
+    results[0].summary.looks_like = results[1].summary.looks_like = "d-OSC";
+    const CellResult two_of_three = combine_replicas(sweep_of(3), results)[0];
+    CHECK(two_of_three.state == "undetermined");
+    CHECK(two_of_three.looks_like == "d-OSC");
+    results[1].summary.looks_like = "";
+    CHECK(combine_replicas(sweep_of(3), results)[0]
+              .looks_like.empty()); // one of three is no majority
+}
+
 TEST_CASE("a tie or no vote is undetermined; failed replicas do not vote", "[sweep]") {
     CHECK(combined({"OSC", "HOM", "OSC", "HOM"}).state == "undetermined");
     const CellResult failed = combined({"failed", "d-OSC", "failed", "failed"});

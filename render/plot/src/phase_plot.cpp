@@ -11,7 +11,7 @@ namespace {
 
 using namespace plot;
 
-enum class Shape { Disc, Triangle, Square, Cross, Ring, Dot, Diamond };
+enum class Shape { Disc, Triangle, Square, Cross, Ring, Dot, Diamond, OpenDisc, OpenTriangle };
 
 struct StateStyle {
     std::string state;
@@ -23,9 +23,14 @@ struct StateStyle {
 // the shapes in print.
 const std::vector<StateStyle>& state_styles() {
     static const std::vector<StateStyle> styles{
-        {"OSC", Shape::Disc, 0.85, 0.1, 0.1},           {"d-OSC", Shape::Triangle, 0.95, 0.55, 0.0},
-        {"s-HOM", Shape::Square, 0.1, 0.35, 0.85},      {"ASC", Shape::Cross, 0.1, 0.55, 0.2},
-        {"HOM", Shape::Ring, 0.15, 0.15, 0.15},         {"no exchange", Shape::Dot, 0.4, 0.4, 0.4},
+        {"OSC", Shape::Disc, 0.85, 0.1, 0.1},
+        {"d-OSC", Shape::Triangle, 0.95, 0.55, 0.0},
+        {"s-HOM", Shape::Square, 0.1, 0.35, 0.85},
+        {"ASC", Shape::Cross, 0.1, 0.55, 0.2},
+        {"HOM", Shape::Ring, 0.15, 0.15, 0.15},
+        {"no exchange", Shape::Dot, 0.4, 0.4, 0.4},
+        {"OSC-like", Shape::OpenDisc, 0.85, 0.1, 0.1},
+        {"d-OSC-like", Shape::OpenTriangle, 0.95, 0.55, 0.0},
         {"undetermined", Shape::Diamond, 0.6, 0.6, 0.6}};
     return styles;
 }
@@ -48,11 +53,19 @@ void draw_mark(cairo_t* cr, const Style& style, Point p, const std::string& stat
         cairo_fill(cr);
         break;
     case Shape::Triangle:
+    case Shape::OpenTriangle:
         cairo_move_to(cr, p.x, p.y - 1.15 * r);
         cairo_line_to(cr, p.x + r, p.y + 0.75 * r);
         cairo_line_to(cr, p.x - r, p.y + 0.75 * r);
         cairo_close_path(cr);
-        cairo_fill(cr);
+        if (s.shape == Shape::Triangle)
+            cairo_fill(cr);
+        else
+            cairo_stroke(cr);
+        break;
+    case Shape::OpenDisc:
+        cairo_arc(cr, p.x, p.y, r, 0, 2 * M_PI);
+        cairo_stroke(cr);
         break;
     case Shape::Square:
         cairo_rectangle(cr, p.x - 0.85 * r, p.y - 0.85 * r, 1.7 * r, 1.7 * r);
@@ -168,8 +181,12 @@ void draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect o
         stroke_polyline(cr, map, c.points);
         for (std::size_t i = 0; i < c.points.size(); ++i) {
             const Point p = map(c.points[i].x, c.points[i].y);
+            cairo_new_path(cr);
             cairo_arc(cr, p.x, p.y, style.font_size * 0.25, 0, 2 * M_PI);
-            cairo_fill(cr);
+            if (i < c.open.size() && c.open[i])
+                cairo_stroke(cr);
+            else
+                cairo_fill(cr);
             if (i < c.errors.size() && c.errors[i] > 0) {
                 const Point lo = map(c.points[i].x, c.points[i].y - c.errors[i]);
                 const Point hi = map(c.points[i].x, c.points[i].y + c.errors[i]);
@@ -198,9 +215,8 @@ void draw_state_legend(cairo_t* cr, TextPainter& text, const Style& style, Rect 
         draw_mark(cr, style, {x, y}, s.state, 1);
         x += 0.8 * style.font_size;
         text.draw(s.state, x, y, Anchor::MiddleLeft);
-        x += text.size(s.state).x + 1.6 * style.font_size;
+        x += text.size(s.state).x + 1.4 * style.font_size;
     }
-    text.draw("(paler: fewer replicas agree)", x, y, Anchor::MiddleLeft);
 }
 
 } // namespace

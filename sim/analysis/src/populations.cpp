@@ -78,6 +78,7 @@ void classify(PopulationSummary& s, const StateRules& rules) {
             s.state = oscillating;
             s.reason = std::to_string(s.oscillations) + " full oscillations";
         } else {
+            s.looks_like = oscillating;
             s.reason = oscillating + "-like, but " + std::to_string(s.oscillations) +
                        " full oscillations seen and " + std::to_string(rules.min_periods) +
                        " needed";

@@ -89,4 +89,14 @@ std::optional<PointResult> run_point(const Sweep& sweep, const SweepPoint& point
     return result;
 }
 
+bool reanalyse_point(const Sweep& sweep, const SweepPoint& point) {
+    const std::string path = point_run_path(sweep, point);
+    const auto before = read_point_result(point_result_path(sweep, point));
+    if (!before || !before->ok || !fs::exists(path)) return false;
+    PointResult result = analyse(sweep, point, path);
+    result.wall_seconds = before->wall_seconds;
+    write_point_result(point_result_path(sweep, point), result);
+    return true;
+}
+
 } // namespace granclock

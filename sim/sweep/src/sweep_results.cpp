@@ -117,6 +117,7 @@ Table point_table(const Sweep& sweep, const std::vector<PointResult>& results) {
             table.number(key, value);
         const PopulationSummary& s = r.summary;
         table.text("state", r.ok ? s.state : "failed");
+        table.text("looks_like", s.looks_like);
         table.number("period", s.period);
         table.number("period_error", s.period_error);
         table.number("oscillations", s.oscillations);
@@ -143,6 +144,7 @@ Table cell_table(const std::vector<CellResult>& cells) {
         for (const auto& [key, value] : c.parameters)
             table.number(key, value);
         table.text("state", c.state);
+        table.text("looks_like", c.looks_like);
         table.number("agreement", c.agreement);
         table.number("replicas", c.replicas);
         table.number("failed", c.failed);
@@ -169,6 +171,13 @@ void vote(CellResult& cell, const std::vector<const PointResult*>& replicas) {
     }
     // A tie is not a majority: rather undetermined than a guess.
     if (best == 0 || ties > 1) cell.state = "undetermined";
+    if (cell.state == "undetermined") { // what most replicas looked like, if they agree
+        std::map<std::string, int> like;
+        for (const PointResult* r : replicas)
+            if (r->ok && !r->summary.looks_like.empty()) ++like[r->summary.looks_like];
+        for (const auto& [state, count] : like)
+            if (2 * count > static_cast<int>(replicas.size())) cell.looks_like = state;
+    }
     cell.agreement = static_cast<double>(best) / static_cast<double>(replicas.size());
     std::vector<double> periods;
     for (const PointResult* r : replicas)
@@ -197,6 +206,7 @@ void write_point_result(const std::string& path, const PointResult& r) {
                  {"message", r.message},
                  {"state", s.state},
                  {"reason", s.reason},
+                 {"looks_like", s.looks_like},
                  {"period", s.period},
                  {"period_error", s.period_error},
                  {"oscillations", s.oscillations},
@@ -230,6 +240,7 @@ std::optional<PointResult> read_point_result(const std::string& path) {
         PopulationSummary& s = r.summary;
         s.state = j.at("state");
         s.reason = j.at("reason");
+        s.looks_like = j.value("looks_like", ""); // outcomes written before it was kept
         s.period = j.at("period");
         s.period_error = j.at("period_error");
         s.oscillations = j.at("oscillations");
@@ -321,6 +332,7 @@ std::vector<CellResult> read_cells(const std::string& results_h5) {
     const auto period_error = number_column("period_error");
     const auto states = h5::Dataset::read_texts(group, "state");
     const auto votes = h5::Dataset::read_texts(group, "votes");
+    const auto looks_like = h5::Dataset::read_texts(group, "looks_like");
     std::vector<std::string> parameters;
     const std::string names = group.text("columns");
     for (std::size_t start = 0, end; start <= names.size(); start = end + 1) {
@@ -346,6 +358,7 @@ std::vector<CellResult> read_cells(const std::string& results_h5) {
         c.period = period[i];
         c.period_error = period_error[i];
         c.votes = votes[i];
+        c.looks_like = looks_like[i];
     }
     return cells;
 }

@@ -13,7 +13,9 @@ namespace granclock {
 
 struct StateMark {
     Point at;
-    std::string state;    // OSC, d-OSC, s-HOM, ASC, HOM, no exchange, undetermined
+    // OSC, d-OSC, s-HOM, ASC, HOM, no exchange, OSC-like and d-OSC-like (undetermined for
+    // too few periods: open markers), undetermined
+    std::string state;
     double agreement = 1; // share of the replicas in this state: the marker's opacity
 };
 
@@ -28,6 +30,7 @@ struct PeriodCurve {
     std::string label;          // e.g. "φ<sub>2</sub> = 0.05"
     std::vector<Point> points;  // (control parameter, period)
     std::vector<double> errors; // of each period; empty: none drawn
+    std::vector<bool> open;     // drawn as an open marker (e.g. too few periods); empty: none
 };
 
 struct PeriodPlot {

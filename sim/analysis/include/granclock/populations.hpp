@@ -38,6 +38,7 @@ struct StateRules {
 struct PopulationSummary {
     std::string state = "undetermined"; // HOM, ASC, OSC, d-OSC, s-HOM, no exchange, undetermined
     std::string reason;                 // why it is undetermined, or what decided it
+    std::string looks_like;             // undetermined for too few periods: "OSC" or "d-OSC"
     double period = 0;                  // of n_{1,l}, in sqrt(r1/g); 0 if not oscillating
     double period_error = 0;            // standard error of the mean period
     int oscillations = 0;               // full oscillations of n_{1,l} in the window

@@ -15,4 +15,8 @@ namespace granclock {
 std::optional<PointResult> run_point(const Sweep& sweep, const SweepPoint& point,
                                      const std::function<bool()>& stop_requested);
 
+// A finished point analysed again from its run file with the sweep's rules of now (its
+// wall time kept); false when the point has no finished run.
+bool reanalyse_point(const Sweep& sweep, const SweepPoint& point);
+
 } // namespace granclock

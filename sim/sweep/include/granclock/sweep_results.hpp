@@ -34,11 +34,12 @@ std::optional<PointResult> read_point_result(const std::string& path);
 struct CellResult {
     int cell = 0;
     std::vector<std::pair<std::string, double>> parameters; // the grid axes only
-    std::string state;    // the majority state; "undetermined" on a tie or with no votes
-    double agreement = 0; // share of the replicas that voted for it
-    int replicas = 0;     // runs at this grid point
-    int failed = 0;       // of which failed (they do not vote)
-    double period = 0;    // mean period of the replicas in the majority state (0: none)
+    std::string state;      // the majority state; "undetermined" on a tie or with no votes
+    std::string looks_like; // undetermined, but most replicas OSC- or d-OSC-like (too few periods)
+    double agreement = 0;   // share of the replicas that voted for it
+    int replicas = 0;       // runs at this grid point
+    int failed = 0;         // of which failed (they do not vote)
+    double period = 0;      // mean period of the replicas in the majority state (0: none)
     double period_error = 0;
     std::string votes; // e.g. "OSC 3, HOM 1"
 };
