@@ -204,11 +204,13 @@ TEST_CASE("a grid grown after a sweep keeps its points and runs only the new one
     const std::string seeds = "\"initial.seed\" = [1, 2]";
     const std::string grown = write_sweep("grown.toml", 200, "\"drive.vb\" = [0.5]", seeds);
     REQUIRE(run_granclock("sweep '" + grown + "' --quiet").exit_code == 0);
-    const auto first_run = fs::last_write_time(in_scratch("grown") + "/runs/vb0.5_duration200_seed2.h5");
+    const auto first_run =
+        fs::last_write_time(in_scratch("grown") + "/runs/vb0.5_duration200_seed2.h5");
     // The same file with a V_b before the old one: every old point gets a new number.
     write_sweep("grown.toml", 200, "\"drive.vb\" = [0.4, 0.5]", seeds);
     REQUIRE(run_granclock("sweep '" + grown + "' --quiet").exit_code == 0);
-    CHECK(fs::last_write_time(in_scratch("grown") + "/runs/vb0.5_duration200_seed2.h5") == first_run);
+    CHECK(fs::last_write_time(in_scratch("grown") + "/runs/vb0.5_duration200_seed2.h5") ==
+          first_run);
     const std::string fresh = write_sweep("fresh.toml", 200, "\"drive.vb\" = [0.4, 0.5]", seeds);
     REQUIRE(run_granclock("sweep '" + fresh + "' --quiet").exit_code == 0);
     CHECK(results_without_wall_time(in_scratch("grown")) ==
