@@ -10,3 +10,4 @@ add_subdirectory(interrupt) # Ctrl-C as a request for a clean stop (runs and mov
 add_subdirectory(analysis)  # the state a count series shows (HOM, ASC, OSC, ...)
 add_subdirectory(run)       # the one run loop: trajectories, samplers, runs into run files
 add_subdirectory(export)    # frames for other tools: extended XYZ, H5MD, XDMF
+add_subdirectory(sweep)     # sweeps: points, their runs, the results table
