@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "model_scene.hpp"
 #include "phase_figure.hpp"
+#include "size_option.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux_io.hpp"
@@ -28,7 +29,16 @@ struct PlotArgs {
     std::optional<double> D, vb;
     std::string counts, orbit, flow, phase_diagram; // output files
     std::optional<double> from, to;
+    std::string size;                 // --size WxH in points; empty: each figure's own
+    std::optional<std::string> title; // --title: replaces the figure's own
 };
+
+// The figure's size: --size, or the figure's own default.
+FigureSize size_or(const PlotArgs& a, FigureSize fallback) {
+    if (a.size.empty()) return fallback;
+    const auto [w, h] = parse_size(a.size);
+    return {static_cast<double>(w), static_cast<double>(h)};
+}
 
 // ---- Conversions from the simulator's and the model's data to the plots' ---------------
 
@@ -146,17 +156,18 @@ struct Window {
     }
 };
 
-void write_series_plots(const PlotArgs& a, const CountSeries& all, const std::string& title) {
+void write_series_plots(const PlotArgs& a, const CountSeries& all, const std::string& own_title) {
+    const std::string title = a.title.value_or(own_title);
     const Window window(a);
     const CountSeries series = window.cut(all);
     if (!a.counts.empty()) {
-        save_count_plot(a.counts, series, window.count_options(title));
+        save_count_plot(a.counts, series, window.count_options(title), size_or(a, {}));
         std::printf("wrote %s (%zu samples)\n", a.counts.c_str(), series.size());
     }
     if (!a.orbit.empty()) {
         OrbitPlotOptions o;
         o.title = title;
-        save_orbit(a.orbit, series, o);
+        save_orbit(a.orbit, series, o, size_or(a, {252, 252}));
         std::printf("wrote %s\n", a.orbit.c_str());
     }
 }
@@ -187,8 +198,8 @@ int plot_model(const PlotArgs& a) {
     if (!a.flow.empty()) {
         FlowPlot diagram =
             flow_plot_of(flux::flow_diagram(model, settings), settings.nullcline_samples);
-        diagram.title = title;
-        save_flow_plot(a.flow, diagram);
+        diagram.title = a.title.value_or(title);
+        save_flow_plot(a.flow, diagram, size_or(a, {252, 252}));
         std::printf("wrote %s (%zu fixed points)\n", a.flow.c_str(), diagram.fixed_points.size());
     }
     if (!a.counts.empty() || !a.orbit.empty()) {
@@ -205,7 +216,8 @@ int plot_phase_diagram(const PlotArgs& a) {
         throw InputError("plot: --phase-diagram draws a sweep; give its results.h5");
     if (!a.counts.empty() || !a.orbit.empty() || !a.flow.empty() || !a.sets.empty() || a.D || a.vb)
         throw InputError("plot: --phase-diagram goes with a results file only (and --model)");
-    save_phase_figure(a.phase_diagram, phase_figure_of(a.run_file, a.model_scene));
+    save_phase_figure(a.phase_diagram, phase_figure_of(a.run_file, a.model_scene),
+                      size_or(a, {612, 540}));
     std::printf("wrote %s\n", a.phase_diagram.c_str());
     return 0;
 }
@@ -244,6 +256,12 @@ void register_plot(CLI::App& app, Command& chosen) {
                      "model's over phi2 and D, and the periods (Fig. 5)");
     plot->add_option("--from", args->from, "first time shown (counts, orbit)");
     plot->add_option("--to", args->to, "last time shown (counts, orbit)");
+    plot->add_option("--size", args->size,
+                     "figure size WIDTHxHEIGHT in points (1/72 inch; PNG at 300 dpi); default: "
+                     "360x252 counts, 252x252 orbit and flow, 612x540 phase diagram");
+    plot->add_option("--title", args->title,
+                     "title above the plot (Pango markup), instead of "
+                     "its own");
     plot->callback([&chosen, args] { chosen = [args] { return plot_command(*args); }; });
 }
 

@@ -2,6 +2,7 @@
 // the movie of a stored run with the layout of live movies.
 #include "commands.hpp"
 #include "file_names.hpp"
+#include "size_option.hpp"
 
 #include "granclock/capture.hpp"
 #include "granclock/errors.hpp"
@@ -64,14 +65,6 @@ void add_draw_options(CLI::App* sub, DrawArgs& args) {
     sub->add_option("--colour-by", args.colour_by, "sphere colours")
         ->check(CLI::IsMember(render::colour_by_names()));
     sub->add_option("--set", args.sets, "override a scene key, e.g. colours.small=\"#202020\"");
-}
-
-std::pair<int, int> parse_size(const std::string& text) {
-    int w = 0, h = 0;
-    char tail = 0;
-    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1)
-        throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, e.g. 1920x1080");
-    return {w, h};
 }
 
 // The run's own render keys with --set applied, then the flags on top.

@@ -174,3 +174,15 @@ TEST_CASE("a strip takes explicit times, labels each panel with its time, and fi
     CHECK(outside.err.find("--times 5000: the run's frames span t = 0 to 200") !=
           std::string::npos);
 }
+
+TEST_CASE("plot takes the figure's size in points and its title", "[cli]") {
+    const std::string png = in_scratch("sized.png");
+    const Result r = run_granclock("plot '" + ci_run() + "' --counts '" + png +
+                                   "' --size 504x360 --title 'my run'");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const Image image = read_png(png);
+    CHECK(image.width == 504 * 300 / 72); // PNG pages at 300 dpi
+    CHECK(image.height == 360 * 300 / 72);
+    CHECK(run_granclock("plot '" + ci_run() + "' --counts x.png --size 5x").exit_code == 2);
+}
