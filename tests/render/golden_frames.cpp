@@ -24,7 +24,7 @@ render::RenderOptions small_picture(const render::Camera& camera) {
     options.height = 240;
     options.samples = 4;
     options.camera = camera;
-    options.camera.top = 80.0; // the lower half, where the spheres are
+    options.camera.top = 80.0;   // the lower half, where the spheres are
     options.colours.key = false; // the key has frames of its own below
     return options;
 }
