@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <vector>
 
 namespace granclock::render::detail {
 namespace {
@@ -47,15 +46,8 @@ void draw_species(const CairoCanvas& canvas, const FrameView& frame, const Colou
     }
 }
 
-void draw_colour_bar(const CairoCanvas& canvas, const FrameView& frame, const Colours& colours,
+void draw_colour_bar(const CairoCanvas& canvas, std::array<double, 2> range, const Colours& colours,
                      const KeyLayout& k) {
-    std::vector<float> heights;
-    if (colours.by == ColourBy::Height)
-        for (std::size_t i = 2; i < frame.positions.size(); i += 3)
-            heights.push_back(frame.positions[i]);
-    const auto range =
-        value_range(colours.by == ColourBy::Speed ? frame.speeds : std::span<const float>(heights),
-                    colours.range);
     cairo_t* cr = canvas.cr();
     const double x = k.margin, top = k.margin + 1.8 * k.text, width = 0.8 * k.text,
                  length = 8 * k.text;
@@ -78,7 +70,8 @@ void draw_colour_bar(const CairoCanvas& canvas, const FrameView& frame, const Co
 
 } // namespace
 
-void draw_key(Image& image, const FrameView& frame, const RenderOptions& options) {
+void draw_key(Image& image, const FrameView& frame, const RenderOptions& options,
+              std::array<double, 2> scale) {
     const KeyLayout k(options.height);
     // The key's corner only: the rest of the picture stays as OpenGL drew it.
     const CairoCanvas canvas(image, 0, 0, static_cast<int>(k.margin + 9 * k.text),
@@ -86,7 +79,7 @@ void draw_key(Image& image, const FrameView& frame, const RenderOptions& options
     if (options.colours.by == ColourBy::Species)
         draw_species(canvas, frame, options.colours, k);
     else
-        draw_colour_bar(canvas, frame, options.colours, k);
+        draw_colour_bar(canvas, scale, options.colours, k);
 }
 
 } // namespace granclock::render::detail

@@ -5,14 +5,11 @@
 #include "granclock/render.hpp"
 
 #include <array>
-#include <span>
 
 namespace granclock::render::detail {
 
-// The values mapped to the ends of colour_map: `asked` unless its ends are equal, else
-// the values' own range.
-std::array<double, 2> value_range(std::span<const float> values, std::array<double, 2> asked);
-
-void draw_key(Image& image, const FrameView& frame, const RenderOptions& options);
+// `scale`: the values the renderer put at the ends of the colour scale (speed or height).
+void draw_key(Image& image, const FrameView& frame, const RenderOptions& options,
+              std::array<double, 2> scale);
 
 } // namespace granclock::render::detail

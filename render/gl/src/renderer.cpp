@@ -84,17 +84,14 @@ void push_divider(std::vector<float>& out, const Container& c, const Colours& co
     push_quad_x(out, X, c.hole_y_max(), D, c.hole_z_min(), c.hole_z_max(), colours.wall, alpha);
 }
 
-} // namespace
-
-std::array<double, 2> detail::value_range(std::span<const float> values,
-                                          std::array<double, 2> asked) {
+// The values mapped to the ends of colour_map: `asked` unless its ends are equal, else
+// the values' own range.
+std::array<double, 2> value_range(std::span<const float> values, std::array<double, 2> asked) {
     if (asked[0] != asked[1]) return asked;
     if (values.empty()) return {0.0, 1.0};
     const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
     return {*lo, *hi > *lo ? double(*hi) : *lo + 1.0};
 }
-
-namespace {
 
 void check_frame_view(const FrameView& frame, const RenderOptions& options) {
     if (frame.container == nullptr) throw InputError("render: frame has no container");
@@ -167,7 +164,8 @@ struct Renderer::Impl {
     void create();
     void ensure_framebuffers(int width, int height, int samples);
     void release_framebuffers();
-    void fill_spheres(const FrameView& frame, const Colours& colours);
+    // Returns the values at the ends of the colour scale (speed or height), for the key.
+    std::array<double, 2> fill_spheres(const FrameView& frame, const Colours& colours);
     void fill_container(const FrameView& frame, const Colours& colours);
     void upload(GLuint buffer, const std::vector<float>& data);
     void render(const View& view, const RenderOptions& options);
@@ -245,7 +243,7 @@ void Renderer::Impl::ensure_framebuffers(int width, int height, int samples) {
     fbo_samples = samples;
 }
 
-void Renderer::Impl::fill_spheres(const FrameView& frame, const Colours& colours) {
+std::array<double, 2> Renderer::Impl::fill_spheres(const FrameView& frame, const Colours& colours) {
     const std::size_t n = frame.species.size();
     std::span<const float> heights;
     std::vector<float> z;
@@ -256,7 +254,7 @@ void Renderer::Impl::fill_spheres(const FrameView& frame, const Colours& colours
         heights = z;
     }
     const auto values = colours.by == ColourBy::Speed ? frame.speeds : heights;
-    const auto range = detail::value_range(values, colours.range);
+    const auto range = value_range(values, colours.range);
     spheres.resize(7 * n);
     for (std::size_t i = 0; i < n; ++i) {
         const int kind = frame.species[i] == kLarge ? kLarge : kSmall;
@@ -270,6 +268,7 @@ void Renderer::Impl::fill_spheres(const FrameView& frame, const Colours& colours
         record[5] = colour.g;
         record[6] = colour.b;
     }
+    return range;
 }
 
 void Renderer::Impl::fill_container(const FrameView& frame, const Colours& colours) {
@@ -424,7 +423,7 @@ void Renderer::draw(const FrameView& frame, const RenderOptions& options, Image&
                          r.renderer_name + " allows " + std::to_string(r.max_samples));
 
     r.ensure_framebuffers(options.width, options.height, options.samples);
-    r.fill_spheres(frame, options.colours);
+    const std::array<double, 2> scale = r.fill_spheres(frame, options.colours);
     r.fill_container(frame, options.colours);
     r.upload(r.sphere_buffer, r.spheres);
     r.upload(r.line_buffer, r.lines);
@@ -432,7 +431,7 @@ void Renderer::draw(const FrameView& frame, const RenderOptions& options, Image&
     const View view = make_view(options.camera, *frame.container, options.width, options.height);
     r.render(view, options);
     r.read_back(out);
-    if (options.colours.key) detail::draw_key(out, frame, options);
+    if (options.colours.key) detail::draw_key(out, frame, options, scale);
 }
 
 Image Renderer::draw(const FrameView& frame, const RenderOptions& options) {
