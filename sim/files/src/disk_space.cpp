@@ -12,16 +12,14 @@
 namespace granclock {
 namespace fs = std::filesystem;
 
-namespace {
-fs::path folder_of(const std::string& file) {
+std::string folder_of(const std::string& file) {
     const fs::path folder = fs::path(file).parent_path();
-    return folder.empty() ? fs::path(".") : folder;
+    return folder.empty() ? "." : folder.string();
 }
-} // namespace
 
 std::string Room::shortage(const std::string& file) const {
     return size_limited ? file + ": the file size limit of this process is reached"
-                        : folder_of(file).string() + ": the disk is full";
+                        : folder_of(file) + ": the disk is full";
 }
 
 Room room_for(const std::string& file) {

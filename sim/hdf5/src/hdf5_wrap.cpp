@@ -1,11 +1,11 @@
 #include "granclock/hdf5_wrap.hpp"
 
+#include "granclock/disk_space.hpp"
 #include "granclock/errors.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <functional>
 #include <numeric>
 
@@ -40,11 +40,6 @@ Hdf5Failure take_failure() {
     H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, note_level, &failure);
     H5Eclear2(H5E_DEFAULT);
     return failure;
-}
-
-std::string folder_of(const std::string& file) {
-    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
-    return folder.empty() ? "." : folder.string();
 }
 
 // Before main(): HDF5 prints nothing (its failures become exceptions), and it does not

@@ -15,6 +15,9 @@ struct Room {
     std::string shortage(const std::string& file) const;
 };
 
+// The folder `file` is in: "." for a bare name.
+std::string folder_of(const std::string& file);
+
 // The room of `file` (existing or not); the folder it is in must exist.
 Room room_for(const std::string& file);
 
