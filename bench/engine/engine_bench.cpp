@@ -1,16 +1,20 @@
 // Engine speed: collisions (sphere-sphere plus sphere-wall) and events (all, cell
 // crossings included) per second after a warm-up, the share of each event type, the
 // cost per event against N (box widened to keep the density) and against the cell size,
-// and simulated time per second under the zero-amplitude and the sinusoidal floor.
-//   build/bench/engine/engine_bench [--quick]
+// a thermal floor (the case other event-driven codes can run too), and simulated time
+// per second under the zero-amplitude and the sinusoidal floor.
+//   build/bench/engine/engine_bench [--quick] [--part
+//   default|clustered|thermal|scaling|cells|floors]
+// Seconds are this thread's CPU time, so that other work on the machine does not enter
+// the figures (on an idle machine they equal wall time: the engine is one thread).
 #include "granclock/scene.hpp"
 #include "granclock/simulator.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -24,6 +28,12 @@ struct Rates {
     double ns_per_event;
 };
 
+double cpu_seconds() {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
@@ -34,10 +44,9 @@ Rates measure(Simulator& sim, std::uint64_t events, int repeats) {
     std::vector<double> collisions, all, cost;
     for (int r = 0; r < repeats; ++r) {
         const EventStats before = sim.stats();
-        const auto start = std::chrono::steady_clock::now();
+        const double start = cpu_seconds();
         sim.advance_events(events);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double seconds = cpu_seconds() - start;
         const EventStats& after = sim.stats();
         const double n_events = static_cast<double>(after.total() - before.total());
         collisions.push_back(static_cast<double>(after.collisions() - before.collisions()) /
@@ -89,10 +98,9 @@ void report_scene(const char* label, const Scene& scene, double warmup, std::uin
 double time_per_second(Simulator& sim, double span, int repeats) {
     std::vector<double> rates;
     for (int r = 0; r < repeats; ++r) {
-        const auto start = std::chrono::steady_clock::now();
+        const double start = cpu_seconds();
         sim.advance_to(sim.time() + span);
-        rates.push_back(
-            span / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        rates.push_back(span / (cpu_seconds() - start));
     }
     return median(rates);
 }
@@ -118,41 +126,80 @@ void report_floors(bool quick) {
     }
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-    const std::uint64_t events = quick ? 200'000 : 2'000'000;
-    const int repeats = quick ? 3 : 5;
-
-    const Scene scene = scene_with({});
-    std::printf("scene: %s (N = %d, V_b = %.2f)\n", scene.name.c_str(),
-                scene.system.particle_count(), scene.system.drive.vb);
-    report_scene("", scene, quick ? 50.0 : 300.0, events, repeats, true);
-    // The same spheres clustered (ASC at V_b = 0.40): a dense, collisional state.
-    report_scene("clustered_", scene_with({"drive.vb=0.40"}), quick ? 500.0 : 4000.0, events,
-                 repeats, false);
-
+// The per-N cost: the box widened to keep the density, each run warmed up for the same
+// simulated time as the default scene's figure, so that every N is measured in its
+// steady state and not just after the random placement.
+void report_scaling(std::uint64_t events, double warmup) {
     double base_cost = 0;
     for (int n : {400, 4000, 40000}) {
         const Scene scaled = scaled_scene(n);
         Simulator big(scaled.system, scaled.engine, scaled.initial);
-        big.advance_events(events / 2); // warm-up
+        big.advance_to(warmup);
         const double cost = measure(big, events, 3).ns_per_event;
         if (n == 400) base_cost = cost;
         std::printf("ns_per_event_N%d: %.1f\n", n, cost);
         std::printf("cost_ratio_N%d_vs_N400: %.2f\n", n, cost / base_cost);
     }
+}
 
-    // The cell size: the automatic one contact distance (4) against larger cells, which
-    // help the dilute gas and hurt the clustered state (measured; see the closing figures).
+// The cell size: the automatic one contact distance (4) against larger cells, which
+// help the dilute gas and hurt the clustered state (measured; see the closing figures).
+void report_cell_sizes(std::uint64_t events, double warmup) {
     for (double size : {4.0, 5.0, 6.0, 8.0, 12.0}) {
         const Scene sized = scene_with({"engine.cell_size=" + std::to_string(size)});
         Simulator sim(sized.system, sized.engine, sized.initial);
-        sim.advance_to(quick ? 50.0 : 300.0);
+        sim.advance_to(warmup);
         std::printf("collisions_per_second_cell%.0f: %.0f\n", size,
-                    measure(sim, events / 2, 3).collisions_per_second);
+                    measure(sim, events, 3).collisions_per_second);
     }
-    report_floors(quick);
+}
+
+bool wanted(const char* only, const char* part) {
+    return only == nullptr || std::strcmp(only, part) == 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    bool quick = false;
+    const char* only = nullptr;
+    for (int a = 1; a < argc; ++a) {
+        if (std::strcmp(argv[a], "--quick") == 0)
+            quick = true;
+        else if (std::strcmp(argv[a], "--part") == 0 && a + 1 < argc)
+            only = argv[++a];
+        else {
+            std::fprintf(stderr, "usage: engine_bench [--quick] [--part NAME]\n");
+            return 2;
+        }
+    }
+    const std::uint64_t events = quick ? 200'000 : 2'000'000;
+    const int repeats = quick ? 3 : 5;
+    const double warmup = quick ? 50.0 : 300.0;
+
+    const Scene scene = scene_with({});
+    if (wanted(only, "default")) {
+        std::printf("scene: %s (N = %d, V_b = %.2f)\n", scene.name.c_str(),
+                    scene.system.particle_count(), scene.system.drive.vb);
+        report_scene("", scene, warmup, events, repeats, true);
+    }
+    // The same spheres clustered (ASC at V_b = 0.40): a dense, collisional state.
+    if (wanted(only, "clustered"))
+        report_scene("clustered_", scene_with({"drive.vb=0.40"}), quick ? 500.0 : 4000.0, events,
+                     repeats, false);
+    // 300 small and 100 large spheres on a thermal floor, e = 0.9, in the paper's box.
+    for (const char* temperature : {"25", "4"})
+        if (wanted(only, "thermal")) {
+            const std::string label = std::strcmp(temperature, "25") == 0
+                                          ? "thermal_"
+                                          : std::string("thermal_T") + temperature + "_";
+            const Scene thermal =
+                scene_with({"drive.kind=thermal", std::string("drive.temperature=") + temperature,
+                            "small.count=300", "large.count=100"});
+            report_scene(label.c_str(), thermal, warmup, events, repeats, false);
+        }
+    if (wanted(only, "scaling")) report_scaling(events, warmup);
+    if (wanted(only, "cells")) report_cell_sizes(events / 2, warmup);
+    if (wanted(only, "floors")) report_floors(quick);
     return 0;
 }
