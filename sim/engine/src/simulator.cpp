@@ -31,6 +31,18 @@ struct Particle {
     std::uint8_t species = 0;
 };
 
+// When a sphere's centre leaves its cell along one axis (local time), and whether upward.
+// The three are kept per sphere: a crossing changes one coordinate of the cell and not
+// the flight, so only the crossed axis needs a new exit.
+struct AxisExit {
+    double at = kNever;
+    bool up = false;
+};
+struct CellExits {
+    std::array<int, 3> coord{}; // the cell's integer coordinates
+    std::array<AxisExit, 3> axis;
+};
+
 // The face of its cell a sphere leaves through: 2 * axis + (1 if upward).
 using CellFace = std::uint8_t;
 constexpr int axis_of(CellFace face) {
@@ -93,6 +105,7 @@ struct Simulator::Impl {
     std::vector<double> prediction_time;
     std::vector<Prediction> other_prediction; // earliest wall or pair contact, kept for
     std::vector<double> other_time;           // the update after a cell crossing
+    std::vector<CellExits> exits;
     detail::Calendar calendar;
     std::mt19937_64 rng;
     EventStats stats;
@@ -186,9 +199,7 @@ struct Simulator::Impl {
     }
 
     int cell_index(int ix, int iy, int iz) const { return ix + cells[0] * (iy + cells[1] * iz); }
-    std::array<int, 3> cell_coords(int cell) const {
-        return {cell % cells[0], (cell / cells[0]) % cells[1], cell / (cells[0] * cells[1])};
-    }
+    int cell_index(const std::array<int, 3>& c) const { return cell_index(c[0], c[1], c[2]); }
 
     void cell_insert(int i, int cell) {
         Particle& p = particles[i];
@@ -208,11 +219,11 @@ struct Simulator::Impl {
         if (p.next >= 0) particles[p.next].prev = p.prev;
     }
 
-    int cell_of_position(const Vec3& x) const {
+    std::array<int, 3> cell_of_position(const Vec3& x) const {
         std::array<int, 3> ic;
         for (int d = 0; d < 3; ++d)
             ic[d] = std::clamp(static_cast<int>(std::floor(x[d] / cell_width[d])), 0, cells[d] - 1);
-        return cell_index(ic[0], ic[1], ic[2]);
+        return ic;
     }
 
     // ---- free flight -------------------------------------------------------------------
@@ -236,25 +247,46 @@ struct Simulator::Impl {
 
     // ---- predictions -------------------------------------------------------------------
 
-    // Leaving the cell through one of its six faces.
-    Candidate cell_crossing(const detail::Motion& m, int cell) const {
-        const auto ic = cell_coords(cell);
-        Candidate best;
-        for (int d = 0; d < 2; ++d) {
-            if (m.v[d] > 0 && ic[d] < cells[d] - 1)
-                best.offer(detail::time_to_reach(m.p[d], m.v[d], (ic[d] + 1) * cell_width[d]),
-                           crossing_prediction(face_of(d, true)));
-            else if (m.v[d] < 0 && ic[d] > 0)
-                best.offer(detail::time_to_reach(m.p[d], m.v[d], ic[d] * cell_width[d]),
-                           crossing_prediction(face_of(d, false)));
+    // Leaving cell coordinate c along `axis`: the time from now and the direction. Along
+    // z the rise to the upper face comes first when the flight gets there at all.
+    AxisExit axis_exit(const detail::Motion& m, int axis, int c) const {
+        const double low = c * cell_width[axis], high = low + cell_width[axis];
+        const bool has_up = c<cells[axis] - 1, has_down = c> 0;
+        if (axis < 2) {
+            if (m.v[axis] > 0 && has_up)
+                return {detail::time_to_reach(m.p[axis], m.v[axis], high), true};
+            if (m.v[axis] < 0 && has_down)
+                return {detail::time_to_reach(m.p[axis], m.v[axis], low), false};
+            return {};
         }
-        if (ic[2] < cells[2] - 1)
-            best.offer(detail::time_to_rise_to(m.p[2], m.v[2], m.g, (ic[2] + 1) * cell_width[2]),
-                       crossing_prediction(face_of(2, true)));
-        if (ic[2] > 0)
-            best.offer(detail::time_to_fall_to(m.p[2], m.v[2], m.g, ic[2] * cell_width[2]),
-                       crossing_prediction(face_of(2, false)));
-        return best;
+        if (has_up) {
+            const double rise = detail::time_to_rise_to(m.p[2], m.v[2], m.g, high);
+            if (rise != kNever) return {rise, true};
+        }
+        if (has_down) return {detail::time_to_fall_to(m.p[2], m.v[2], m.g, low), false};
+        return {};
+    }
+
+    void set_exit(int i, const detail::Motion& m, int axis) {
+        AxisExit exit = axis_exit(m, axis, exits[i].coord[axis]);
+        exit.at += now;
+        exits[i].axis[axis] = exit;
+    }
+
+    // A new flight: the exits along every axis.
+    void set_exits(int i, const detail::Motion& m) {
+        for (int axis = 0; axis < 3; ++axis)
+            set_exit(i, m, axis);
+    }
+
+    // The earliest of the three exits; on a tie the lower axis, as x, y, z were offered.
+    Candidate cell_crossing(int i) const {
+        const auto& axis = exits[i].axis;
+        int first = 0;
+        for (int d = 1; d < 3; ++d)
+            if (axis[d].at < axis[first].at) first = d;
+        if (axis[first].at == kNever) return {};
+        return {axis[first].at - now, crossing_prediction(face_of(first, axis[first].up))};
     }
 
     static double pair_contact(const detail::Motion& a, const detail::Motion& b, double sigma) {
@@ -317,19 +349,21 @@ struct Simulator::Impl {
     // Pairs with the spheres in the cells whose offsets from i's cell lie in [lo, hi].
     void offer_pairs(int i, const detail::Motion& m, double r, std::array<int, 3> lo,
                      std::array<int, 3> hi, Candidate& best) const {
-        const auto ic = cell_coords(particles[i].cell);
+        const auto& ic = exits[i].coord;
         for (int d = 0; d < 3; ++d) {
             lo[d] = std::max(ic[d] + lo[d], 0);
             hi[d] = std::min(ic[d] + hi[d], cells[d] - 1);
         }
         for (int z = lo[2]; z <= hi[2]; ++z)
-            for (int y = lo[1]; y <= hi[1]; ++y)
+            for (int y = lo[1]; y <= hi[1]; ++y) {
+                const int row = cell_index(0, y, z);
                 for (int x = lo[0]; x <= hi[0]; ++x)
-                    for (int j = cell_head[cell_index(x, y, z)]; j >= 0; j = particles[j].next) {
+                    for (int j = cell_head[row + x]; j >= 0; j = particles[j].next) {
                         if (j == i) continue;
                         best.offer(pair_contact(m, motion_at(j, now), r + radius(j)),
                                    {EventType::Pair, WallPart::XLow, 0, j, particles[j].version});
                     }
+            }
     }
 
     // The next event of i, from scratch: its cell crossing, and the earliest of every
@@ -337,7 +371,8 @@ struct Simulator::Impl {
     void predict(int i) {
         const detail::Motion m = motion_at(i, now);
         const double r = radius(i);
-        const Candidate crossing = cell_crossing(m, particles[i].cell);
+        set_exits(i, m);
+        const Candidate crossing = cell_crossing(i);
         Candidate other;
         offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other);
         offer_pairs(i, m, r, {-1, -1, -1}, {1, 1, 1}, other);
@@ -353,7 +388,8 @@ struct Simulator::Impl {
             return predict(i);
         const detail::Motion m = motion_at(i, now);
         const double r = radius(i);
-        const Candidate crossing = cell_crossing(m, particles[i].cell);
+        set_exit(i, m, axis_of(face));
+        const Candidate crossing = cell_crossing(i);
         Candidate other{other_time[i] - now, kept};
         offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other);
         std::array<int, 3> lo{-1, -1, -1}, hi{1, 1, 1};
@@ -477,11 +513,11 @@ struct Simulator::Impl {
     }
 
     void cross_cell(int i, CellFace face) {
-        auto ic = cell_coords(particles[i].cell);
+        auto& ic = exits[i].coord;
         if (axis_of(face) == 0) notify_if_through_hole(i, ic[0], upward(face));
         ic[axis_of(face)] += upward(face) ? 1 : -1;
         cell_remove(i);
-        cell_insert(i, cell_index(ic[0], ic[1], ic[2]));
+        cell_insert(i, cell_index(ic));
     }
 
     // The divider lies on the boundary between the two middle columns of cells, so a
@@ -544,8 +580,11 @@ struct Simulator::Impl {
 
     void rebuild() {
         std::fill(cell_head.begin(), cell_head.end(), -1);
-        for (std::size_t i = 0; i < particles.size(); ++i)
-            cell_insert(static_cast<int>(i), cell_of_position(particles[i].x));
+        exits.assign(particles.size(), CellExits{});
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            exits[i].coord = cell_of_position(particles[i].x);
+            cell_insert(static_cast<int>(i), cell_index(exits[i].coord));
+        }
         predictions.assign(particles.size(), Prediction{});
         prediction_time.assign(particles.size(), kNever);
         other_prediction.assign(particles.size(), Prediction{});
