@@ -55,7 +55,7 @@ struct TimeSource {
     }
 };
 
-void require_same(const Calendar& calendar, const Reference& reference) {
+void require_same(Calendar& calendar, const Reference& reference) {
     REQUIRE(calendar.earliest() == reference.earliest());
     REQUIRE(calendar.earliest_time() == reference.earliest_time());
 }

@@ -1,9 +1,16 @@
-// The event calendar: one prediction time per particle, kept in a tournament tree so that
-// the earliest is found in O(1) and a changed prediction costs O(log N). Each node holds
-// its winner's time as well as its index: siblings then sit side by side in memory
-// (measured: a variant that kept the running winner in registers was slower).
+// The event calendar: one prediction time per particle, and the earliest of them. A
+// calendar queue: a ring of buckets of equal width over a window of time ahead, each an
+// unsorted list, and an overflow list for what lies beyond the window. An update moves a
+// particle between lists in O(1); the earliest is found by stepping to the first
+// non-empty bucket and scanning it, which holds a couple of entries when the width
+// matches the event rate. Times that are equal fall in one bucket, and the scan takes
+// the lowest index among them, so the order of events is exactly that of (time, index)
+// whatever the width: the width changes speed, never a trajectory.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -11,42 +18,171 @@ namespace granclock::detail {
 
 class Calendar {
   public:
+    // All times anew; the bucket width from their spread: about two events fall in a
+    // bucket, and the window of four buckets a particle spans eight times the mean time
+    // to a particle's next event, so that few predictions wait in the overflow
+    // (measured on the default scene: fewer instructions than one bucket a particle).
     void reset(const std::vector<double>& times) {
+        time_ = times;
         const int n = static_cast<int>(times.size());
-        leaves_ = 1;
-        while (leaves_ < n)
-            leaves_ *= 2;
-        time_.assign(2 * leaves_, std::numeric_limits<double>::infinity());
-        winner_.assign(2 * leaves_, -1);
-        for (int i = 0; i < n; ++i) {
-            time_[leaves_ + i] = times[i];
-            winner_[leaves_ + i] = i;
-        }
-        for (int node = leaves_ - 1; node >= 1; --node)
-            play(node);
+        bucket_count_ = 1;
+        while (bucket_count_ < kBucketsPerParticle * n)
+            bucket_count_ *= 2;
+        origin_ = lowest_finite();
+        width_ = choose_width(n);
+        inverse_width_ = 1.0 / width_;
+        rebuild();
     }
 
     void update(int particle, double time) {
-        int node = leaves_ + particle;
-        time_[node] = time;
-        for (node >>= 1; node >= 1; node >>= 1)
-            play(node);
+        unlink(particle);
+        time_[particle] = time;
+        const std::int64_t bucket = bucket_of(time);
+        if (bucket != kNoTime && bucket < current_) {
+            // Earlier than the bucket the calendar stands at: the engine never does this
+            // (predictions lie ahead of the event that made them); tests may.
+            if (bucket < window_start_) return reset(time_);
+            current_ = bucket;
+        }
+        link(particle, bucket);
+        if (!earliest_known_) return;
+        if (particle == earliest_)
+            earliest_known_ = false;
+        else if (before(particle, earliest_))
+            earliest_ = particle;
     }
 
-    int earliest() const { return winner_[1]; }
-    double earliest_time() const { return time_[1]; }
+    // Not const: finding the earliest moves the calendar on to it.
+    int earliest() {
+        if (!earliest_known_) find_earliest();
+        return earliest_;
+    }
+    double earliest_time() { return time_[earliest()]; }
 
   private:
-    // The earlier child wins; on a tie the left one, so that the order is reproducible.
-    void play(int node) {
-        const int child = 2 * node + (time_[2 * node + 1] < time_[2 * node] ? 1 : 0);
-        time_[node] = time_[child];
-        winner_[node] = winner_[child];
+    static constexpr double kInf = std::numeric_limits<double>::infinity();
+    static constexpr int kBucketsPerParticle = 4;
+    // The side lists a particle can be in, numbered below every bucket number.
+    static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min(),
+                                  kOverflow = kNoTime + 1;
+
+    bool before(int a, int b) const {
+        return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
+    }
+
+    double lowest_finite() const {
+        double lowest = kInf;
+        for (const double t : time_)
+            lowest = std::min(lowest, t);
+        return std::isfinite(lowest) ? lowest : 0.0;
+    }
+
+    // Twice the mean time ahead of a particle, shared among the particles.
+    double choose_width(int n) const {
+        double sum = 0;
+        int finite = 0;
+        for (const double t : time_)
+            if (std::isfinite(t)) sum += t - origin_, ++finite;
+        const double mean_ahead = finite > 0 ? sum / finite : 0.0;
+        return mean_ahead > 0 ? 2.0 * mean_ahead / std::max(n, 1) : 1.0;
+    }
+
+    void rebuild() {
+        const int n = static_cast<int>(time_.size());
+        head_.assign(bucket_count_, -1);
+        overflow_ = no_time_ = -1;
+        next_.assign(n, -1);
+        prev_.assign(n, -1);
+        list_.assign(n, kNoTime);
+        window_start_ = current_ = 0;
+        for (int i = 0; i < n; ++i)
+            link(i, bucket_of(time_[i]));
+        earliest_known_ = false;
+    }
+
+    // The bucket number of a time, counted from the origin; kNoTime for an infinite one.
+    std::int64_t bucket_of(double time) const {
+        if (!(time < kInf)) return kNoTime;
+        // Truncation, not floor (a library call here): any rounding that never decreases
+        // with time keeps the order, and equal times share a bucket.
+        const double index = (time - origin_) * inverse_width_;
+        const double last = static_cast<double>(std::numeric_limits<std::int64_t>::max() / 2);
+        return static_cast<std::int64_t>(std::clamp(index, -last, last));
+    }
+
+    int& head_of_list(std::int64_t list) {
+        if (list == kNoTime) return no_time_;
+        if (list == kOverflow) return overflow_;
+        return head_[static_cast<std::size_t>(list & (bucket_count_ - 1))];
+    }
+
+    // Into the bucket of `bucket` when it lies in the window, else a side list.
+    void link(int i, std::int64_t bucket) {
+        const std::int64_t list =
+            bucket == kNoTime ? kNoTime
+                              : (bucket >= window_start_ + bucket_count_ ? kOverflow : bucket);
+        int& head = head_of_list(list);
+        list_[i] = list;
+        prev_[i] = -1;
+        next_[i] = head;
+        if (head >= 0) prev_[head] = i;
+        head = i;
+    }
+
+    void unlink(int i) {
+        if (prev_[i] >= 0)
+            next_[prev_[i]] = next_[i];
+        else
+            head_of_list(list_[i]) = next_[i];
+        if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+    }
+
+    // Steps to the first non-empty bucket, moving the window on over the overflow when
+    // the ring is empty, and scans that bucket.
+    void find_earliest() {
+        while (true) {
+            for (; current_ < window_start_ + bucket_count_; ++current_) {
+                const int head = head_of_list(current_);
+                if (head >= 0) return take_earliest_of(head);
+            }
+            if (overflow_ < 0) return take_earliest_of(no_time_);
+            advance_window();
+        }
+    }
+
+    void take_earliest_of(int head) {
+        earliest_ = head >= 0 ? head : 0; // nothing ahead of anyone: still a valid index
+        for (int i = head; i >= 0; i = next_[i])
+            if (before(i, earliest_)) earliest_ = i;
+        earliest_known_ = true;
+    }
+
+    // The ring is empty: the window starts again at the earliest overflowing time, and
+    // what now falls inside it moves from the overflow into the buckets.
+    void advance_window() {
+        std::int64_t first = std::numeric_limits<std::int64_t>::max();
+        for (int i = overflow_; i >= 0; i = next_[i])
+            first = std::min(first, bucket_of(time_[i]));
+        window_start_ = current_ = first;
+        int i = overflow_;
+        overflow_ = -1;
+        while (i >= 0) {
+            const int following = next_[i];
+            link(i, bucket_of(time_[i]));
+            i = following;
+        }
     }
 
     std::vector<double> time_;
-    std::vector<int> winner_;
-    int leaves_ = 1;
+    std::vector<int> head_;            // per bucket of the ring
+    std::vector<int> next_, prev_;     // per particle, in its list
+    std::vector<std::int64_t> list_;   // per particle: its bucket, kOverflow or kNoTime
+    int overflow_ = -1, no_time_ = -1; // heads of the side lists
+    int bucket_count_ = 1;             // a power of two
+    double origin_ = 0, width_ = 1, inverse_width_ = 1;
+    std::int64_t window_start_ = 0, current_ = 0; // bucket numbers
+    int earliest_ = 0;
+    bool earliest_known_ = false;
 };
 
 } // namespace granclock::detail
