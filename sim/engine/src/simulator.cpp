@@ -106,6 +106,8 @@ struct Simulator::Impl {
     std::vector<Prediction> other_prediction; // earliest wall or pair contact, kept for
     std::vector<double> other_time;           // the update after a cell crossing
     std::vector<CellExits> exits;
+    std::vector<std::uint8_t> searched_parts; // the cell flags whose parts this flight has
+                                              // been searched against to completion
     detail::Calendar calendar;
     std::mt19937_64 rng;
     EventStats stats;
@@ -325,25 +327,50 @@ struct Simulator::Impl {
         best.offer(part.tau, wall_prediction(part.part));
     }
 
+    // How far a part's search must look for it to be complete for the whole flight: the
+    // time after which the flight cannot touch it. 0 for the parts solved in closed form,
+    // which need no horizon; kNever when no such time exists.
+    double solved_exactly(const detail::Motion&, double) const { return 0.0; }
+    // The floor never lies below z = 0: a falling sphere has met it by the time its
+    // centre is one radius above z = 0.
+    double floor_met_by(const detail::Motion& m, double r) const {
+        return detail::time_to_fall_to(m.p[2], m.v[2], m.g, r);
+    }
+    // The divider and the hole's rim lie in the plane x = x_d: out of reach once the
+    // centre is more than a radius past it.
+    double divider_passed_by(const detail::Motion& m, double r) const {
+        if (m.v[0] == 0) return kNever;
+        const double beyond = system.container.divider_x() + (m.v[0] > 0 ? r : -r);
+        return detail::time_to_reach(m.p[0], m.v[0], beyond);
+    }
+
     struct FixedPartRow {
         std::uint8_t reach; // the cell flags from which a sphere can touch it
+        double (Impl::*complete_by)(const detail::Motion&, double) const;
         void (Impl::*predict)(const detail::Motion&, double, std::uint8_t, double,
                               Candidate&) const;
     };
     // In this order, so that the searches bounded by the best contact so far (floor,
     // divider) come after the cheap flat walls.
     static constexpr FixedPartRow kFixedParts[] = {
-        {detail::kNearSideWalls, &Impl::predict_side_walls},
-        {kNearCeiling, &Impl::predict_ceiling},
-        {kNearFloor, &Impl::predict_floor},
-        {kNearDivider, &Impl::predict_divider},
+        {detail::kNearSideWalls, &Impl::solved_exactly, &Impl::predict_side_walls},
+        {kNearCeiling, &Impl::solved_exactly, &Impl::predict_ceiling},
+        {kNearFloor, &Impl::floor_met_by, &Impl::predict_floor},
+        {kNearDivider | kNearRim, &Impl::divider_passed_by, &Impl::predict_divider},
     };
 
-    // The fixed parts reachable from the cell; searches that need a horizon stop at it.
-    void offer_walls(const detail::Motion& m, double r, std::uint8_t flags, double horizon,
-                     Candidate& best) const {
-        for (const FixedPartRow& part : kFixedParts)
-            if (flags & part.reach) (this->*part.predict)(m, r, flags, horizon, best);
+    // The fixed parts named by `flags`, each searched as far as makes it complete for
+    // the flight; those are added to `searched`, so that a later crossing of the same
+    // flight skips them: the earliest contact found is kept with the pairs'. A part with
+    // no such horizon is searched to the cell's exit, and again after each crossing.
+    void offer_walls(const detail::Motion& m, double r, std::uint8_t flags, double cell_exit,
+                     Candidate& best, std::uint8_t& searched) const {
+        for (const FixedPartRow& part : kFixedParts) {
+            if (!(flags & part.reach)) continue;
+            const double complete = (this->*part.complete_by)(m, r);
+            if (complete != kNever) searched |= flags & part.reach;
+            (this->*part.predict)(m, r, flags, complete != kNever ? complete : cell_exit, best);
+        }
     }
 
     // Pairs with the spheres in the cells whose offsets from i's cell lie in [lo, hi].
@@ -374,7 +401,8 @@ struct Simulator::Impl {
         set_exits(i, m);
         const Candidate crossing = cell_crossing(i);
         Candidate other;
-        offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other);
+        searched_parts[i] = 0;
+        offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other, searched_parts[i]);
         offer_pairs(i, m, r, {-1, -1, -1}, {1, 1, 1}, other);
         store(i, crossing, other);
     }
@@ -391,7 +419,8 @@ struct Simulator::Impl {
         set_exit(i, m, axis_of(face));
         const Candidate crossing = cell_crossing(i);
         Candidate other{other_time[i] - now, kept};
-        offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other);
+        offer_walls(m, r, cell_flags[particles[i].cell] & ~searched_parts[i], crossing.tau, other,
+                    searched_parts[i]);
         std::array<int, 3> lo{-1, -1, -1}, hi{1, 1, 1};
         const int step = upward(face) ? 1 : -1;
         (upward(face) ? lo : hi)[axis_of(face)] = step; // the far slab only
@@ -581,6 +610,7 @@ struct Simulator::Impl {
     void rebuild() {
         std::fill(cell_head.begin(), cell_head.end(), -1);
         exits.assign(particles.size(), CellExits{});
+        searched_parts.assign(particles.size(), 0);
         for (std::size_t i = 0; i < particles.size(); ++i) {
             exits[i].coord = cell_of_position(particles[i].x);
             cell_insert(static_cast<int>(i), cell_index(exits[i].coord));
