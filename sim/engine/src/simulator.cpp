@@ -1,6 +1,7 @@
 #include "granclock/simulator.hpp"
 
 #include "calendar.hpp"
+#include "cell_grid.hpp"
 #include "floor_drive.hpp"
 #include "geometry.hpp"
 #include "placement.hpp"
@@ -117,9 +118,8 @@ struct Simulator::Impl {
     double now = 0;           // local time
     bool at_boundary = false; // rebased, and no event processed since
 
-    // Cells.
-    std::array<int, 3> cells{};
-    Vec3 cell_width{};
+    // Cells: the first sphere of each and what the spheres in it can reach.
+    detail::CellGrid grid;
     std::vector<int> cell_head;
     std::vector<std::uint8_t> cell_flags;
 
@@ -134,7 +134,8 @@ struct Simulator::Impl {
     double time_at_check = 0;
 
     Impl(const System& s, const EngineOptions& o)
-        : system(s), options(o), geometry(s.container), floor(drive_info(s.drive.kind).make(s)) {
+        : system(s), options(o), geometry(s.container), floor(drive_info(s.drive.kind).make(s)),
+          grid(make_grid()) {
         setup_cells();
     }
 
@@ -157,33 +158,34 @@ struct Simulator::Impl {
 
     // ---- cells -------------------------------------------------------------------------
 
-    void setup_cells() {
-        const Container& c = system.container;
+    // Columns and bed layers one contact distance wide (or engine.cell_size); the bed
+    // reaches two of them above the floor's highest point.
+    detail::CellGrid make_grid() const {
         const double size = options.cell_size > 0 ? options.cell_size : 2 * system.max_radius();
-        // An even count along x puts the divider on a cell boundary.
-        cells[0] = std::max(2, 2 * static_cast<int>(std::floor(c.compartment_width / size)));
-        cells[1] = std::max(1, static_cast<int>(std::floor(c.depth / size)));
-        cells[2] = std::max(1, static_cast<int>(std::floor(c.height / size)));
-        cell_width = {c.length() / cells[0], c.depth / cells[1], c.height / cells[2]};
-        cell_head.assign(static_cast<std::size_t>(cells[0]) * cells[1] * cells[2], -1);
-        cell_flags.assign(cell_head.size(), 0);
-        for (int iz = 0; iz < cells[2]; ++iz)
-            for (int iy = 0; iy < cells[1]; ++iy)
-                for (int ix = 0; ix < cells[0]; ++ix)
-                    cell_flags[cell_index(ix, iy, iz)] = flags_of_cell(ix, iy, iz);
+        return {system.container, size, floor->stroke() + kBedLayers * size};
+    }
+    static constexpr double kBedLayers = 2;
+
+    void setup_cells() {
+        cell_head.assign(grid.padded_size(), -1);
+        cell_flags.assign(grid.padded_size(), 0);
+        for (int iz = 0; iz < grid.count(2); ++iz)
+            for (int iy = 0; iy < grid.count(1); ++iy)
+                for (int ix = 0; ix < grid.count(0); ++ix)
+                    cell_flags[grid.index({ix, iy, iz})] = flags_of_cell(ix, iy, iz);
     }
 
     std::uint8_t flags_of_cell(int ix, int iy, int iz) const {
         const Container& c = system.container;
         const double reach = system.max_radius();
-        const double x0 = ix * cell_width[0], x1 = x0 + cell_width[0];
-        const double y0 = iy * cell_width[1], y1 = y0 + cell_width[1];
-        const double z0 = iz * cell_width[2], z1 = z0 + cell_width[2];
+        const double x0 = grid.low(0, ix), x1 = grid.high(0, ix);
+        const double y0 = grid.low(1, iy), y1 = grid.high(1, iy);
+        const double z0 = grid.low(2, iz), z1 = grid.high(2, iz);
         std::uint8_t f = 0;
         if (ix == 0) f |= detail::kNearXLow;
-        if (ix == cells[0] - 1) f |= detail::kNearXHigh;
+        if (ix == grid.count(0) - 1) f |= detail::kNearXHigh;
         if (iy == 0) f |= detail::kNearYLow;
-        if (iy == cells[1] - 1) f |= detail::kNearYHigh;
+        if (iy == grid.count(1) - 1) f |= detail::kNearYHigh;
         if (z0 - reach <= floor->stroke()) f |= kNearFloor;
         if (z1 + reach >= c.height) f |= kNearCeiling;
         if (x0 - reach <= c.divider_x() && x1 + reach >= c.divider_x()) {
@@ -199,9 +201,6 @@ struct Simulator::Impl {
         }
         return f;
     }
-
-    int cell_index(int ix, int iy, int iz) const { return ix + cells[0] * (iy + cells[1] * iz); }
-    int cell_index(const std::array<int, 3>& c) const { return cell_index(c[0], c[1], c[2]); }
 
     void cell_insert(int i, int cell) {
         Particle& p = particles[i];
@@ -219,13 +218,6 @@ struct Simulator::Impl {
         else
             cell_head[p.cell] = p.next;
         if (p.next >= 0) particles[p.next].prev = p.prev;
-    }
-
-    std::array<int, 3> cell_of_position(const Vec3& x) const {
-        std::array<int, 3> ic;
-        for (int d = 0; d < 3; ++d)
-            ic[d] = std::clamp(static_cast<int>(std::floor(x[d] / cell_width[d])), 0, cells[d] - 1);
-        return ic;
     }
 
     // ---- free flight -------------------------------------------------------------------
@@ -252,8 +244,8 @@ struct Simulator::Impl {
     // Leaving cell coordinate c along `axis`: the time from now and the direction. Along
     // z the rise to the upper face comes first when the flight gets there at all.
     AxisExit axis_exit(const detail::Motion& m, int axis, int c) const {
-        const double low = c * cell_width[axis], high = low + cell_width[axis];
-        const bool has_up = c<cells[axis] - 1, has_down = c> 0;
+        const double low = grid.low(axis, c), high = grid.high(axis, c);
+        const bool has_up = c<grid.count(axis) - 1, has_down = c> 0;
         if (axis < 2) {
             if (m.v[axis] > 0 && has_up)
                 return {detail::time_to_reach(m.p[axis], m.v[axis], high), true};
@@ -373,23 +365,16 @@ struct Simulator::Impl {
         }
     }
 
-    // Pairs with the spheres in the cells whose offsets from i's cell lie in [lo, hi].
-    void offer_pairs(int i, const detail::Motion& m, double r, std::array<int, 3> lo,
-                     std::array<int, 3> hi, Candidate& best) const {
-        const auto& ic = exits[i].coord;
-        for (int d = 0; d < 3; ++d) {
-            lo[d] = std::max(ic[d] + lo[d], 0);
-            hi[d] = std::min(ic[d] + hi[d], cells[d] - 1);
-        }
-        for (int z = lo[2]; z <= hi[2]; ++z)
-            for (int y = lo[1]; y <= hi[1]; ++y) {
-                const int row = cell_index(0, y, z);
-                for (int x = lo[0]; x <= hi[0]; ++x)
-                    for (int j = cell_head[row + x]; j >= 0; j = particles[j].next) {
-                        if (j == i) continue;
-                        best.offer(pair_contact(m, motion_at(j, now), r + radius(j)),
-                                   {EventType::Pair, WallPart::XLow, 0, j, particles[j].version});
-                    }
+    // Pairs with the spheres in the cells at the given index offsets from i's cell.
+    template <std::size_t kCells>
+    void offer_pairs(int i, const detail::Motion& m, double r,
+                     const std::array<int, kCells>& offsets, Candidate& best) const {
+        const int cell = particles[i].cell;
+        for (const int offset : offsets)
+            for (int j = cell_head[cell + offset]; j >= 0; j = particles[j].next) {
+                if (j == i) continue;
+                best.offer(pair_contact(m, motion_at(j, now), r + radius(j)),
+                           {EventType::Pair, WallPart::XLow, 0, j, particles[j].version});
             }
     }
 
@@ -403,7 +388,7 @@ struct Simulator::Impl {
         Candidate other;
         searched_parts[i] = 0;
         offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other, searched_parts[i]);
-        offer_pairs(i, m, r, {-1, -1, -1}, {1, 1, 1}, other);
+        offer_pairs(i, m, r, grid.neighbourhood(), other);
         store(i, crossing, other);
     }
 
@@ -421,10 +406,7 @@ struct Simulator::Impl {
         Candidate other{other_time[i] - now, kept};
         offer_walls(m, r, cell_flags[particles[i].cell] & ~searched_parts[i], crossing.tau, other,
                     searched_parts[i]);
-        std::array<int, 3> lo{-1, -1, -1}, hi{1, 1, 1};
-        const int step = upward(face) ? 1 : -1;
-        (upward(face) ? lo : hi)[axis_of(face)] = step; // the far slab only
-        offer_pairs(i, m, r, lo, hi, other);
+        offer_pairs(i, m, r, grid.far_slab(face), other);
         store(i, crossing, other);
     }
 
@@ -546,14 +528,14 @@ struct Simulator::Impl {
         if (axis_of(face) == 0) notify_if_through_hole(i, ic[0], upward(face));
         ic[axis_of(face)] += upward(face) ? 1 : -1;
         cell_remove(i);
-        cell_insert(i, cell_index(ic));
+        cell_insert(i, grid.index(ic));
     }
 
     // The divider lies on the boundary between the two middle columns of cells, so a
     // crossing of that boundary is a passage through the hole.
     void notify_if_through_hole(int i, int column, bool rightwards) {
         if (!crossing_observer) return;
-        const int last_left = cells[0] / 2 - 1;
+        const int last_left = grid.count(0) / 2 - 1;
         if (column != (rightwards ? last_left : last_left + 1)) return;
         crossing_observer({origin + now, particles[i].species, rightwards ? kLeftSide : kRightSide},
                           crossing_user);
@@ -612,8 +594,8 @@ struct Simulator::Impl {
         exits.assign(particles.size(), CellExits{});
         searched_parts.assign(particles.size(), 0);
         for (std::size_t i = 0; i < particles.size(); ++i) {
-            exits[i].coord = cell_of_position(particles[i].x);
-            cell_insert(static_cast<int>(i), cell_index(exits[i].coord));
+            exits[i].coord = grid.coords_of(particles[i].x.data());
+            cell_insert(static_cast<int>(i), grid.index(exits[i].coord));
         }
         predictions.assign(particles.size(), Prediction{});
         prediction_time.assign(particles.size(), kNever);
