@@ -62,9 +62,8 @@ class Calendar {
   private:
     static constexpr double kInf = std::numeric_limits<double>::infinity();
     static constexpr int kBucketsPerParticle = 4;
-    // The side lists a particle can be in, numbered below every bucket number.
-    static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min(),
-                                  kOverflow = kNoTime + 1;
+    // The bucket number of an infinite time, below every other.
+    static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min();
 
     bool before(int a, int b) const {
         return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
@@ -89,11 +88,10 @@ class Calendar {
 
     void rebuild() {
         const int n = static_cast<int>(time_.size());
-        head_.assign(bucket_count_, -1);
-        overflow_ = no_time_ = -1;
+        head_.assign(bucket_count_ + 2, -1);
         next_.assign(n, -1);
         prev_.assign(n, -1);
-        list_.assign(n, kNoTime);
+        list_.assign(n, no_time_list());
         window_start_ = current_ = 0;
         for (int i = 0; i < n; ++i)
             link(i, bucket_of(time_[i]));
@@ -110,18 +108,18 @@ class Calendar {
         return static_cast<std::int64_t>(std::clamp(index, -last, last));
     }
 
-    int& head_of_list(std::int64_t list) {
-        if (list == kNoTime) return no_time_;
-        if (list == kOverflow) return overflow_;
-        return head_[static_cast<std::size_t>(list & (bucket_count_ - 1))];
+    // Lists: the ring's buckets, then the overflow, then the infinite times.
+    int overflow_list() const { return bucket_count_; }
+    int no_time_list() const { return bucket_count_ + 1; }
+    int list_of(std::int64_t bucket) const {
+        if (bucket == kNoTime) return no_time_list();
+        if (bucket >= window_start_ + bucket_count_) return overflow_list();
+        return static_cast<int>(bucket & (bucket_count_ - 1));
     }
 
-    // Into the bucket of `bucket` when it lies in the window, else a side list.
     void link(int i, std::int64_t bucket) {
-        const std::int64_t list =
-            bucket == kNoTime ? kNoTime
-                              : (bucket >= window_start_ + bucket_count_ ? kOverflow : bucket);
-        int& head = head_of_list(list);
+        const int list = list_of(bucket);
+        int& head = head_[list];
         list_[i] = list;
         prev_[i] = -1;
         next_[i] = head;
@@ -133,7 +131,7 @@ class Calendar {
         if (prev_[i] >= 0)
             next_[prev_[i]] = next_[i];
         else
-            head_of_list(list_[i]) = next_[i];
+            head_[list_[i]] = next_[i];
         if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
     }
 
@@ -142,10 +140,10 @@ class Calendar {
     void find_earliest() {
         while (true) {
             for (; current_ < window_start_ + bucket_count_; ++current_) {
-                const int head = head_of_list(current_);
+                const int head = head_[current_ & (bucket_count_ - 1)];
                 if (head >= 0) return take_earliest_of(head);
             }
-            if (overflow_ < 0) return take_earliest_of(no_time_);
+            if (head_[overflow_list()] < 0) return take_earliest_of(head_[no_time_list()]);
             advance_window();
         }
     }
@@ -161,11 +159,11 @@ class Calendar {
     // what now falls inside it moves from the overflow into the buckets.
     void advance_window() {
         std::int64_t first = std::numeric_limits<std::int64_t>::max();
-        for (int i = overflow_; i >= 0; i = next_[i])
+        for (int i = head_[overflow_list()]; i >= 0; i = next_[i])
             first = std::min(first, bucket_of(time_[i]));
         window_start_ = current_ = first;
-        int i = overflow_;
-        overflow_ = -1;
+        int i = head_[overflow_list()];
+        head_[overflow_list()] = -1;
         while (i >= 0) {
             const int following = next_[i];
             link(i, bucket_of(time_[i]));
@@ -174,11 +172,10 @@ class Calendar {
     }
 
     std::vector<double> time_;
-    std::vector<int> head_;            // per bucket of the ring
-    std::vector<int> next_, prev_;     // per particle, in its list
-    std::vector<std::int64_t> list_;   // per particle: its bucket, kOverflow or kNoTime
-    int overflow_ = -1, no_time_ = -1; // heads of the side lists
-    int bucket_count_ = 1;             // a power of two
+    std::vector<int> head_;        // per list
+    std::vector<int> next_, prev_; // per particle, in its list
+    std::vector<int> list_;        // per particle
+    int bucket_count_ = 1;         // a power of two
     double origin_ = 0, width_ = 1, inverse_width_ = 1;
     std::int64_t window_start_ = 0, current_ = 0; // bucket numbers
     int earliest_ = 0;

@@ -552,7 +552,10 @@ struct Simulator::Impl {
     // Called once per processed event (stale ones included): a countdown, so that the hot
     // path does not add up the statistics every time.
     void guard_against_collapse() {
-        if (--events_until_check > 0) return;
+        if (--events_until_check == 0) check_time_advances();
+    }
+
+    void check_time_advances() {
         events_until_check = kCollapseWindow;
         const double elapsed = origin + now - time_at_check;
         if (elapsed < 1e-6) {
