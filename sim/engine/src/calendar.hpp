@@ -23,7 +23,9 @@ class Calendar {
     // to a particle's next event, so that few predictions wait in the overflow
     // (measured on the default scene: fewer instructions than one bucket a particle).
     void reset(const std::vector<double>& times) {
-        time_ = times;
+        entry_.assign(times.size(), Entry{});
+        for (std::size_t i = 0; i < times.size(); ++i)
+            entry_[i].time = times[i];
         const int n = static_cast<int>(times.size());
         bucket_count_ = 1;
         while (bucket_count_ < kBucketsPerParticle * n)
@@ -36,12 +38,12 @@ class Calendar {
 
     void update(int particle, double time) {
         unlink(particle);
-        time_[particle] = time;
+        entry_[particle].time = time;
         const std::int64_t bucket = bucket_of(time);
         if (bucket != kNoTime && bucket < current_) {
             // Earlier than the bucket the calendar stands at: the engine never does this
             // (predictions lie ahead of the event that made them); tests may.
-            if (bucket < window_start_) return reset(time_);
+            if (bucket < window_start_) return reset(times());
             current_ = bucket;
         }
         link(particle, bucket);
@@ -57,7 +59,7 @@ class Calendar {
         if (!earliest_known_) find_earliest();
         return earliest_;
     }
-    double earliest_time() { return time_[earliest()]; }
+    double earliest_time() { return entry_[earliest()].time; }
 
   private:
     static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -66,13 +68,14 @@ class Calendar {
     static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min();
 
     bool before(int a, int b) const {
-        return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
+        const double ta = entry_[a].time, tb = entry_[b].time;
+        return ta < tb || (ta == tb && a < b);
     }
 
     double lowest_finite() const {
         double lowest = kInf;
-        for (const double t : time_)
-            lowest = std::min(lowest, t);
+        for (const Entry& e : entry_)
+            lowest = std::min(lowest, e.time);
         return std::isfinite(lowest) ? lowest : 0.0;
     }
 
@@ -80,21 +83,18 @@ class Calendar {
     double choose_width(int n) const {
         double sum = 0;
         int finite = 0;
-        for (const double t : time_)
-            if (std::isfinite(t)) sum += t - origin_, ++finite;
+        for (const Entry& e : entry_)
+            if (std::isfinite(e.time)) sum += e.time - origin_, ++finite;
         const double mean_ahead = finite > 0 ? sum / finite : 0.0;
         return mean_ahead > 0 ? 2.0 * mean_ahead / std::max(n, 1) : 1.0;
     }
 
     void rebuild() {
-        const int n = static_cast<int>(time_.size());
+        const int n = static_cast<int>(entry_.size());
         head_.assign(bucket_count_ + 2, -1);
-        next_.assign(n, -1);
-        prev_.assign(n, -1);
-        list_.assign(n, no_time_list());
         window_start_ = current_ = 0;
         for (int i = 0; i < n; ++i)
-            link(i, bucket_of(time_[i]));
+            link(i, bucket_of(entry_[i].time));
         earliest_known_ = false;
     }
 
@@ -120,19 +120,21 @@ class Calendar {
     void link(int i, std::int64_t bucket) {
         const int list = list_of(bucket);
         int& head = head_[list];
-        list_[i] = list;
-        prev_[i] = -1;
-        next_[i] = head;
-        if (head >= 0) prev_[head] = i;
+        Entry& e = entry_[i];
+        e.list = list;
+        e.prev = -1;
+        e.next = head;
+        if (head >= 0) entry_[head].prev = i;
         head = i;
     }
 
     void unlink(int i) {
-        if (prev_[i] >= 0)
-            next_[prev_[i]] = next_[i];
+        const Entry& e = entry_[i];
+        if (e.prev >= 0)
+            entry_[e.prev].next = e.next;
         else
-            head_[list_[i]] = next_[i];
-        if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+            head_[e.list] = e.next;
+        if (e.next >= 0) entry_[e.next].prev = e.prev;
     }
 
     // Steps to the first non-empty bucket, moving the window on over the overflow when
@@ -150,7 +152,7 @@ class Calendar {
 
     void take_earliest_of(int head) {
         earliest_ = head >= 0 ? head : 0; // nothing ahead of anyone: still a valid index
-        for (int i = head; i >= 0; i = next_[i])
+        for (int i = head; i >= 0; i = entry_[i].next)
             if (before(i, earliest_)) earliest_ = i;
         earliest_known_ = true;
     }
@@ -159,23 +161,34 @@ class Calendar {
     // what now falls inside it moves from the overflow into the buckets.
     void advance_window() {
         std::int64_t first = std::numeric_limits<std::int64_t>::max();
-        for (int i = head_[overflow_list()]; i >= 0; i = next_[i])
-            first = std::min(first, bucket_of(time_[i]));
+        for (int i = head_[overflow_list()]; i >= 0; i = entry_[i].next)
+            first = std::min(first, bucket_of(entry_[i].time));
         window_start_ = current_ = first;
         int i = head_[overflow_list()];
         head_[overflow_list()] = -1;
         while (i >= 0) {
-            const int following = next_[i];
-            link(i, bucket_of(time_[i]));
+            const int following = entry_[i].next;
+            link(i, bucket_of(entry_[i].time));
             i = following;
         }
     }
 
-    std::vector<double> time_;
-    std::vector<int> head_;        // per list
-    std::vector<int> next_, prev_; // per particle, in its list
-    std::vector<int> list_;        // per particle
-    int bucket_count_ = 1;         // a power of two
+    // A particle's time and its place in its list, side by side: an update touches one
+    // entry, not four arrays.
+    struct Entry {
+        double time = kInf;
+        int next = -1, prev = -1, list = 0;
+    };
+    std::vector<double> times() const {
+        std::vector<double> out;
+        for (const Entry& e : entry_)
+            out.push_back(e.time);
+        return out;
+    }
+
+    std::vector<Entry> entry_;
+    std::vector<int> head_; // per list
+    int bucket_count_ = 1;  // a power of two
     double origin_ = 0, width_ = 1, inverse_width_ = 1;
     std::int64_t window_start_ = 0, current_ = 0; // bucket numbers
     int earliest_ = 0;

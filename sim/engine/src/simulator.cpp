@@ -32,16 +32,11 @@ struct Particle {
     std::uint8_t species = 0;
 };
 
-// When a sphere's centre leaves its cell along one axis (local time), and whether upward.
-// The three are kept per sphere: a crossing changes one coordinate of the cell and not
-// the flight, so only the crossed axis needs a new exit.
+// When a sphere's centre leaves its cell along one axis (from now, or in local time),
+// and whether upward.
 struct AxisExit {
     double at = kNever;
     bool up = false;
-};
-struct CellExits {
-    std::array<int, 3> coord{}; // the cell's integer coordinates
-    std::array<AxisExit, 3> axis;
 };
 
 // The face of its cell a sphere leaves through: 2 * axis + (1 if upward).
@@ -64,6 +59,22 @@ struct Prediction {
     CellFace face = 0;
     int partner = -1;
     std::uint32_t partner_version = 0;
+};
+
+// What a sphere has planned, kept together because each of its events reads it all.
+// The exits along each axis are kept because a crossing changes one coordinate of the
+// cell and not the flight, so only the crossed axis needs a new one; the earliest wall
+// or pair contact ("other") is kept for the update after a crossing.
+struct Plan {
+    Prediction next;
+    Prediction other;
+    double next_time = kNever;
+    double other_time = kNever;
+    std::array<double, 3> exit_at{kNever, kNever, kNever}; // local times
+    std::array<int, 3> cell{};                             // the cell's coordinates
+    std::uint8_t exit_up = 0;        // bit per axis: the exit is through the upper face
+    std::uint8_t searched_parts = 0; // the cell flags whose parts this flight has been
+                                     // searched against to completion
 };
 
 // Cell flags: which fixed parts a sphere in the cell can reach before leaving it. The
@@ -102,13 +113,7 @@ struct Simulator::Impl {
     EngineOptions options;
     detail::ContainerGeometry geometry;
     std::vector<Particle> particles;
-    std::vector<Prediction> predictions;
-    std::vector<double> prediction_time;
-    std::vector<Prediction> other_prediction; // earliest wall or pair contact, kept for
-    std::vector<double> other_time;           // the update after a cell crossing
-    std::vector<CellExits> exits;
-    std::vector<std::uint8_t> searched_parts; // the cell flags whose parts this flight has
-                                              // been searched against to completion
+    std::vector<Plan> plans;
     detail::Calendar calendar;
     std::mt19937_64 rng;
     EventStats stats;
@@ -245,7 +250,8 @@ struct Simulator::Impl {
     // z the rise to the upper face comes first when the flight gets there at all.
     AxisExit axis_exit(const detail::Motion& m, int axis, int c) const {
         const double low = grid.low(axis, c), high = grid.high(axis, c);
-        const bool has_up = c<grid.count(axis) - 1, has_down = c> 0;
+        const bool has_up = c + 1 < grid.count(axis);
+        const bool has_down = c > 0;
         if (axis < 2) {
             if (m.v[axis] > 0 && has_up)
                 return {detail::time_to_reach(m.p[axis], m.v[axis], high), true};
@@ -262,9 +268,11 @@ struct Simulator::Impl {
     }
 
     void set_exit(int i, const detail::Motion& m, int axis) {
-        AxisExit exit = axis_exit(m, axis, exits[i].coord[axis]);
-        exit.at += now;
-        exits[i].axis[axis] = exit;
+        Plan& plan = plans[i];
+        const AxisExit exit = axis_exit(m, axis, plan.cell[axis]);
+        plan.exit_at[axis] = now + exit.at;
+        const auto bit = static_cast<std::uint8_t>(1u << axis);
+        plan.exit_up = exit.up ? plan.exit_up | bit : plan.exit_up & ~bit;
     }
 
     // A new flight: the exits along every axis.
@@ -275,12 +283,13 @@ struct Simulator::Impl {
 
     // The earliest of the three exits; on a tie the lower axis, as x, y, z were offered.
     Candidate cell_crossing(int i) const {
-        const auto& axis = exits[i].axis;
+        const Plan& plan = plans[i];
         int first = 0;
         for (int d = 1; d < 3; ++d)
-            if (axis[d].at < axis[first].at) first = d;
-        if (axis[first].at == kNever) return {};
-        return {axis[first].at - now, crossing_prediction(face_of(first, axis[first].up))};
+            if (plan.exit_at[d] < plan.exit_at[first]) first = d;
+        if (plan.exit_at[first] == kNever) return {};
+        const bool up = (plan.exit_up >> first) & 1u;
+        return {plan.exit_at[first] - now, crossing_prediction(face_of(first, up))};
     }
 
     static double pair_contact(const detail::Motion& a, const detail::Motion& b, double sigma) {
@@ -386,8 +395,9 @@ struct Simulator::Impl {
         set_exits(i, m);
         const Candidate crossing = cell_crossing(i);
         Candidate other;
-        searched_parts[i] = 0;
-        offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other, searched_parts[i]);
+        plans[i].searched_parts = 0;
+        offer_walls(m, r, cell_flags[particles[i].cell], crossing.tau, other,
+                    plans[i].searched_parts);
         offer_pairs(i, m, r, grid.neighbourhood(), other);
         store(i, crossing, other);
     }
@@ -396,31 +406,33 @@ struct Simulator::Impl {
     // cells that just came into reach hold new partners; the earliest contact with the
     // others is still the kept one, unless its partner has moved on since.
     void predict_after_crossing(int i, CellFace face) {
-        const Prediction& kept = other_prediction[i];
+        Plan& plan = plans[i];
+        const Prediction& kept = plan.other;
         if (kept.type == EventType::Pair && particles[kept.partner].version != kept.partner_version)
             return predict(i);
         const detail::Motion m = motion_at(i, now);
         const double r = radius(i);
         set_exit(i, m, axis_of(face));
         const Candidate crossing = cell_crossing(i);
-        Candidate other{other_time[i] - now, kept};
-        offer_walls(m, r, cell_flags[particles[i].cell] & ~searched_parts[i], crossing.tau, other,
-                    searched_parts[i]);
+        Candidate other{plan.other_time - now, kept};
+        offer_walls(m, r, cell_flags[particles[i].cell] & ~plan.searched_parts, crossing.tau, other,
+                    plan.searched_parts);
         offer_pairs(i, m, r, grid.far_slab(face), other);
         store(i, crossing, other);
     }
 
     void store(int i, const Candidate& crossing, const Candidate& other) {
-        other_prediction[i] = other.what;
-        other_time[i] = now + other.tau;
+        Plan& plan = plans[i];
+        plan.other = other.what;
+        plan.other_time = now + other.tau;
         const Candidate& next = crossing.tau < other.tau ? crossing : other;
-        predictions[i] = next.what;
-        prediction_time[i] = now + next.tau;
+        plan.next = next.what;
+        plan.next_time = now + next.tau;
     }
 
     void reschedule(int i) {
         predict(i);
-        calendar.update(i, prediction_time[i]);
+        calendar.update(i, plans[i].next_time);
     }
 
     // ---- collisions --------------------------------------------------------------------
@@ -493,10 +505,10 @@ struct Simulator::Impl {
 
     void process_next() {
         const int i = calendar.earliest();
-        const Prediction event = predictions[i];
+        const Prediction event = plans[i].next;
         // Stale or not, whatever follows is computed at the event's time, never at the
         // time a caller last stopped at, so the trajectory is the same wherever it stops.
-        now = prediction_time[i];
+        now = plans[i].next_time;
         at_boundary = false;
         if (event.type == EventType::Pair &&
             particles[event.partner].version != event.partner_version) {
@@ -514,7 +526,7 @@ struct Simulator::Impl {
         case EventType::CellCrossing:
             cross_cell(i, event.face);
             predict_after_crossing(i, event.face);
-            calendar.update(i, prediction_time[i]);
+            calendar.update(i, plans[i].next_time);
             return;
         default:
             collide_wall(i, event.part);
@@ -524,7 +536,7 @@ struct Simulator::Impl {
     }
 
     void cross_cell(int i, CellFace face) {
-        auto& ic = exits[i].coord;
+        auto& ic = plans[i].cell;
         if (axis_of(face) == 0) notify_if_through_hole(i, ic[0], upward(face));
         ic[axis_of(face)] += upward(face) ? 1 : -1;
         cell_remove(i);
@@ -594,19 +606,17 @@ struct Simulator::Impl {
 
     void rebuild() {
         std::fill(cell_head.begin(), cell_head.end(), -1);
-        exits.assign(particles.size(), CellExits{});
-        searched_parts.assign(particles.size(), 0);
+        plans.assign(particles.size(), Plan{});
         for (std::size_t i = 0; i < particles.size(); ++i) {
-            exits[i].coord = grid.coords_of(particles[i].x.data());
-            cell_insert(static_cast<int>(i), grid.index(exits[i].coord));
+            plans[i].cell = grid.coords_of(particles[i].x.data());
+            cell_insert(static_cast<int>(i), grid.index(plans[i].cell));
         }
-        predictions.assign(particles.size(), Prediction{});
-        prediction_time.assign(particles.size(), kNever);
-        other_prediction.assign(particles.size(), Prediction{});
-        other_time.assign(particles.size(), kNever);
         for (std::size_t i = 0; i < particles.size(); ++i)
             predict(static_cast<int>(i));
-        calendar.reset(prediction_time);
+        std::vector<double> times(particles.size());
+        for (std::size_t i = 0; i < particles.size(); ++i)
+            times[i] = plans[i].next_time;
+        calendar.reset(times);
         events_until_check = kCollapseWindow;
         time_at_check = origin;
         at_boundary = true;
