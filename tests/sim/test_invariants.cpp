@@ -83,3 +83,38 @@ TEST_CASE("no overlap, no escape, no crossing outside the hole over a long drive
         CHECK(worst < 1e-9);
     }
 }
+
+TEST_CASE("the engine's own invariants hold every 500 events on every floor and state",
+          "[invariants]") {
+    // The default gas, the clustered state, a thermal floor with many large spheres, and
+    // the moving floors: between them every kind of event, cells thin and tall.
+    const std::vector<std::vector<std::string>> cases = {
+        {},
+        {"drive.vb=0.40"},
+        {"drive.kind=thermal", "drive.temperature=25", "small.count=300", "large.count=100"},
+        {"drive.kind=saw-tooth", "drive.amplitude=0.5", "drive.vb=0.5"},
+        {"drive.kind=sinusoidal", "drive.amplitude=0.5", "drive.vb=1.0"},
+    };
+    for (const auto& sets : cases) {
+        SceneReader reader(default_scene_text(), "<embedded>", sets);
+        const Scene scene = read_scene(reader);
+        Simulator sim(scene.system, scene.engine, scene.initial);
+        INFO((sets.empty() ? std::string("default") : sets.front())
+             << ", " << sets.size() << " settings");
+        for (int block = 0; block < 200; ++block) {
+            sim.advance_events(500);
+            REQUIRE_NOTHROW(sim.check_invariants());
+        }
+        sim.advance_to(sim.boundary_at_or_after(sim.time())); // across a rebase
+        REQUIRE_NOTHROW(sim.check_invariants());
+    }
+}
+
+TEST_CASE("the invariant check finds two spheres that overlap", "[invariants]") {
+    System s = testing::plain_system(0.9, 0.9);
+    s.species[kSmall].count = 2;
+    s.species[kLarge].count = 0;
+    auto sim = Simulator::from_particles(s, EngineOptions{}, {kSmall, kSmall},
+                                         {20, 20, 20, 21.5, 20, 20}, {0, 0, 0, 0, 0, 0});
+    CHECK_THROWS_WITH(sim.check_invariants(), Catch::Contains("overlaps sphere 0"));
+}

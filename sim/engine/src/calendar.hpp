@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace granclock::detail {
@@ -60,6 +61,28 @@ class Calendar {
         return earliest_;
     }
     double earliest_time() { return entry_[earliest()].time; }
+    double time_of(int particle) const { return entry_[particle].time; }
+
+    // What is wrong with the lists, or nothing: every particle linked both ways in the
+    // list its time belongs to, and no bucket before the current one in use.
+    std::string fault() const {
+        std::vector<int> seen(entry_.size(), 0);
+        for (int list = 0; list < static_cast<int>(head_.size()); ++list)
+            for (int i = head_[list], before = -1; i >= 0; before = i, i = entry_[i].next) {
+                ++seen[i];
+                const Entry& e = entry_[i];
+                if (e.list != list || e.prev != before)
+                    return "particle " + std::to_string(i) + " is linked wrongly";
+                const std::int64_t bucket = bucket_of(e.time);
+                if (list_of(bucket) != list)
+                    return "particle " + std::to_string(i) + " is not in its time's list";
+                if (list < bucket_count_ && bucket < current_)
+                    return "particle " + std::to_string(i) + " is behind the current bucket";
+            }
+        for (std::size_t i = 0; i < seen.size(); ++i)
+            if (seen[i] != 1) return "particle " + std::to_string(i) + " is not listed once";
+        return {};
+    }
 
   private:
     static constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace granclock {
 
@@ -622,6 +623,70 @@ struct Simulator::Impl {
         at_boundary = true;
     }
 
+    // ---- invariants (tests) ----------------------------------------------------------
+
+    std::string invariant_fault() {
+        if (const std::string fault = calendar.fault(); !fault.empty()) return "calendar: " + fault;
+        if (const std::string fault = cell_list_fault(); !fault.empty()) return fault;
+        int earliest = 0;
+        for (int i = 0; i < static_cast<int>(particles.size()); ++i) {
+            if (const std::string fault = plan_fault(i); !fault.empty())
+                return "sphere " + std::to_string(i) + " " + fault;
+            const double t = plans[i].next_time, best = plans[earliest].next_time;
+            if (t < best || (t == best && i < earliest)) earliest = i;
+        }
+        if (calendar.earliest() != earliest)
+            return "the calendar's winner is not the earliest prediction";
+        return state_fault();
+    }
+
+    // Each sphere once in the list of its cell, linked both ways.
+    std::string cell_list_fault() const {
+        std::size_t listed = 0;
+        for (int cell = 0; cell < static_cast<int>(cell_head.size()); ++cell)
+            for (int j = cell_head[cell], before = -1; j >= 0; before = j, j = particles[j].next) {
+                ++listed;
+                if (particles[j].cell != cell || particles[j].prev != before)
+                    return "sphere " + std::to_string(j) + " is linked wrongly in the cell lists";
+            }
+        if (listed != particles.size()) return "the cell lists hold another number of spheres";
+        return {};
+    }
+
+    std::string plan_fault(int i) const {
+        const Plan& plan = plans[i];
+        if (calendar.time_of(i) != plan.next_time) return "has another time in the calendar";
+        if (plan.next_time < now) return "has its next event in the past";
+        const double exit = *std::min_element(plan.exit_at.begin(), plan.exit_at.end());
+        if (plan.next_time > exit + 1e-12 * (1 + std::abs(exit))) return "skips its cell exit";
+        if (particles[i].cell != grid.index(plan.cell)) return "is listed in another cell";
+        const Vec3 x = motion_at(i, now).p;
+        const double slack = 1e-9 * system.container.height;
+        for (int axis = 0; axis < 3; ++axis)
+            if (x[axis] < grid.low(axis, plan.cell[axis]) - slack ||
+                x[axis] > grid.high(axis, plan.cell[axis]) + slack)
+                return "lies outside its cell";
+        return {};
+    }
+
+    // The physical state at now, by the same check as a loaded one.
+    std::string state_fault() const {
+        EngineState state;
+        for (int i = 0; i < static_cast<int>(particles.size()); ++i) {
+            const detail::Motion m = motion_at(i, now);
+            state.species.push_back(particles[i].species);
+            state.position.insert(state.position.end(), m.p.begin(), m.p.end());
+            state.velocity.insert(state.velocity.end(), m.v.begin(), m.v.end());
+            state.since_last_collision.push_back(now - particles[i].last_collision);
+        }
+        try {
+            detail::check_state(system, state, floor->height_at(now));
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return {};
+    }
+
     void advance_to(double t_absolute) {
         while (t_absolute >= next_boundary())
             rebase();
@@ -684,6 +749,12 @@ void Simulator::advance_events(std::uint64_t count) {
         impl_->process_next();
         impl_->guard_against_collapse();
     }
+}
+
+void Simulator::check_invariants() {
+    if (const std::string fault = impl_->invariant_fault(); !fault.empty())
+        throw std::logic_error("engine invariant broken at t = " + std::to_string(time()) + ": " +
+                               fault);
 }
 
 bool Simulator::at_boundary() const {

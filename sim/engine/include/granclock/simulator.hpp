@@ -58,6 +58,14 @@ class Simulator {
     double floor_height() const;               // the floor's z at time()
     const EventStats& stats() const;
 
+    // The engine's own invariants (tests run it every few events): every sphere in the
+    // cell its centre lies in and in that cell's list, the calendar consistent and its
+    // winner the earliest prediction, no prediction in the past or after the sphere
+    // leaves its cell, and the state valid (in the box, no overlap). Throws
+    // std::logic_error naming the first that fails. Not const: it asks the calendar for
+    // its winner, which moves the calendar on to it.
+    void check_invariants();
+
     // The state at a boundary (at_boundary() must hold; std::logic_error otherwise). A
     // run resumed from it continues exactly as this one does.
     EngineState checkpoint() const;
