@@ -1,73 +1,17 @@
 // Every collision conserves what it must and applies the restitution law exactly.
+#include "invariant_checks.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
-#include <cmath>
-
 using namespace granclock;
-
-namespace {
-
-struct LawChecker {
-    const System* system;
-    const Simulator* sim;
-    int pairs = 0, walls = 0, floors = 0;
-    double worst_momentum = 0, worst_normal = 0, worst_tangent = 0;
-};
-
-double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-void check_law(const Simulator::CollisionRecord& c, void* user) {
-    auto& k = *static_cast<LawChecker*>(user);
-    const auto& species = k.system->species;
-    const double ma = species[k.sim->species_of(c.a)].mass;
-    if (c.type == EventType::Pair) {
-        ++k.pairs;
-        const double mb = species[k.sim->species_of(c.b)].mass;
-        std::array<double, 3> rel_before, rel_after;
-        for (int d = 0; d < 3; ++d) {
-            const double p_before = ma * c.va_before[d] + mb * c.vb_before[d];
-            const double p_after = ma * c.va_after[d] + mb * c.vb_after[d];
-            k.worst_momentum =
-                std::max(k.worst_momentum, std::abs(p_after - p_before) / (1 + std::abs(p_before)));
-            rel_before[d] = c.va_before[d] - c.vb_before[d];
-            rel_after[d] = c.va_after[d] - c.vb_after[d];
-        }
-        const double vn = dot(rel_before, c.normal), vn_after = dot(rel_after, c.normal);
-        k.worst_normal = std::max(k.worst_normal, std::abs(vn_after + c.restitution * vn));
-        for (int d = 0; d < 3; ++d)
-            k.worst_tangent =
-                std::max(k.worst_tangent, std::abs((rel_after[d] - vn_after * c.normal[d]) -
-                                                   (rel_before[d] - vn * c.normal[d])));
-        return;
-    }
-    const double vn = dot(c.va_before, c.normal), vn_after = dot(c.va_after, c.normal);
-    if (c.type == EventType::Floor) {
-        ++k.floors;
-        const double vb = k.system->drive.floor_speed();
-        k.worst_normal = std::max(
-            k.worst_normal, std::abs(vn_after - ((1 + c.restitution) * vb - c.restitution * vn)));
-    } else {
-        ++k.walls;
-        k.worst_normal = std::max(k.worst_normal, std::abs(vn_after + c.restitution * vn));
-    }
-    for (int d = 0; d < 3; ++d)
-        k.worst_tangent =
-            std::max(k.worst_tangent, std::abs((c.va_after[d] - vn_after * c.normal[d]) -
-                                               (c.va_before[d] - vn * c.normal[d])));
-}
-
-} // namespace
 
 TEST_CASE("collisions conserve momentum and apply the restitution law", "[collisions]") {
     SceneReader reader(default_scene_text(), "<embedded>", {"collisions.contact_duration=0.01"});
     Scene scene = read_scene(reader);
     Simulator sim(scene.system, scene.engine, scene.initial);
-    LawChecker checker{&scene.system, &sim};
-    sim.set_collision_observer(check_law, &checker);
+    testing::LawChecker checker{&scene.system, &sim};
+    sim.set_collision_observer(testing::check_law, &checker);
     sim.advance_events(300'000);
     INFO("pairs " << checker.pairs << ", walls " << checker.walls << ", floor " << checker.floors);
     CHECK(checker.pairs > 1000);

@@ -1,4 +1,5 @@
 // Conservation and containment over long runs of the full geometry.
+#include "invariant_checks.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -27,41 +28,6 @@ TEST_CASE("elastic gas in the closed box conserves energy over a million events"
     CHECK(worst < 1e-9);
 }
 
-namespace {
-
-// Largest violation (in r1) of: no overlap, inside the box, through the divider only
-// within the hole.
-double worst_violation(const Simulator& sim) {
-    const System& s = sim.system();
-    const Container& c = s.container;
-    const int n = sim.particle_count();
-    std::vector<std::array<double, 3>> x(n);
-    std::vector<double> r(n);
-    for (int i = 0; i < n; ++i)
-        x[i] = sim.position_of(i), r[i] = s.species[sim.species_of(i)].radius;
-    double worst = 0;
-    for (int i = 0; i < n; ++i) {
-        const double floor = sim.floor_height();
-        worst =
-            std::max({worst, r[i] - x[i][0], x[i][0] + r[i] - c.length(), r[i] - x[i][1],
-                      x[i][1] + r[i] - c.depth, floor + r[i] - x[i][2], x[i][2] + r[i] - c.height});
-        const double dx = std::abs(x[i][0] - c.divider_x());
-        if (dx < r[i]) { // cut by the divider's plane: the cut disc must lie in the hole
-            const double rho = std::sqrt(r[i] * r[i] - dx * dx);
-            worst =
-                std::max({worst, c.hole_y_min() - (x[i][1] - rho), x[i][1] + rho - c.hole_y_max(),
-                          c.hole_z_min() - (x[i][2] - rho), x[i][2] + rho - c.hole_z_max()});
-        }
-        for (int j = i + 1; j < n; ++j) {
-            const double d = std::hypot(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-            worst = std::max(worst, r[i] + r[j] - d);
-        }
-    }
-    return worst;
-}
-
-} // namespace
-
 TEST_CASE("no overlap, no escape, no crossing outside the hole over a long driven run",
           "[invariants]") {
     // The sinusoid's mean kick is weaker: at the same V_b it would hardly reach the hole.
@@ -76,7 +42,7 @@ TEST_CASE("no overlap, no escape, no crossing outside the hole over a long drive
         double worst = 0;
         for (double t = 0.5; t <= 400; t += 0.5) {
             sim.advance_to(t);
-            worst = std::max(worst, worst_violation(sim));
+            worst = std::max(worst, testing::worst_violation(sim));
         }
         INFO(drive << ": events " << sim.stats().total());
         CHECK(sim.stats().of(EventType::HoleEdge) > 0);

@@ -39,12 +39,8 @@ TEST_CASE("a ball thrown at the hole's bottom edge hits it at the analytic time 
     const std::array<double, 3> at{box.divider_x() - r * std::cos(angle), 25.0,
                                    box.hole_z_min() + r * std::sin(angle)};
     const std::array<double, 3> v_at{2.0, 0.3, -1.0};
-    // Integrate back under gravity to the start.
-    const std::array<double, 3> v0{v_at[0], v_at[1], v_at[2] + contact_time};
-    const std::array<double, 3> x0{at[0] - v_at[0] * contact_time, at[1] - v_at[1] * contact_time,
-                                   at[2] - v0[2] * contact_time +
-                                       0.5 * contact_time * contact_time};
-    Simulator sim = one_ball(plain_system(1, 1), x0, v0);
+    const testing::Throw start = testing::thrown_to(at, v_at, contact_time);
+    Simulator sim = one_ball(plain_system(1, 1), start.x0, start.v0);
     REQUIRE(run_until_event(
         sim, {EventType::HoleEdge, EventType::DividerFace, EventType::Floor, EventType::SideWall},
         10));
@@ -101,11 +97,8 @@ TEST_CASE("balls aimed at the hole's corners touch them at the analytic time and
                 const std::array<double, 3> at{box.divider_x() - side * r,
                                                (corner & 1) ? box.hole_y_max() : box.hole_y_min(),
                                                (corner & 2) ? box.hole_z_max() : box.hole_z_min()};
-                // Integrated back under gravity from the contact state to the start.
-                const std::array<double, 3> x0{at[0] - v_at[0] * flight, at[1] - v_at[1] * flight,
-                                               at[2] - v_at[2] * flight - 0.5 * flight * flight};
-                const std::array<double, 3> v0{v_at[0], v_at[1], v_at[2] + flight};
-                Simulator sim = one_ball(plain_system(1, 1), x0, v0);
+                const testing::Throw start = testing::thrown_to(at, v_at, flight);
+                Simulator sim = one_ball(plain_system(1, 1), start.x0, start.v0);
                 First first;
                 sim.set_collision_observer(
                     [](const Simulator::CollisionRecord& c, void* user) {

@@ -26,6 +26,19 @@ inline Simulator one_ball(const System& system, std::array<double, 3> x, std::ar
                                      {v[0], v[1], v[2]});
 }
 
+// A free flight under gravity g that reaches centre `at` with velocity `v_at` after
+// `flight`: the contact state integrated back to the start.
+struct Throw {
+    std::array<double, 3> x0, v0;
+};
+inline Throw thrown_to(std::array<double, 3> at, std::array<double, 3> v_at, double flight,
+                       double g = 1.0) {
+    const std::array<double, 3> v0{v_at[0], v_at[1], v_at[2] + g * flight};
+    return {{at[0] - v_at[0] * flight, at[1] - v_at[1] * flight,
+             at[2] - v_at[2] * flight - 0.5 * g * flight * flight},
+            v0};
+}
+
 // Advances until the next event of one of the given kinds has been processed; returns
 // false if none came before `t_max`.
 inline bool run_until_event(Simulator& sim, std::initializer_list<EventType> kinds, double t_max) {
