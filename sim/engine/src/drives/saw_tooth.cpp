@@ -21,11 +21,16 @@ class SawToothFloor final : public FloorDrive {
     }
 
     // Within each period the floor rises at v_b, so the gap is a quadratic there; periods
-    // are searched one by one, from when the sphere is low enough.
+    // are searched one by one while the sphere is low enough to be met: from when it gets
+    // there, and not while it flies above the stroke on the way (a sphere kicked off a
+    // short stroke would otherwise have every period of its flight searched).
     double contact(const Motion& m, double r, double now, double horizon) const override {
-        double from =
-            m.p[2] - r > stroke_ ? time_to_fall_to(m.p[2], m.v[2], m.g, stroke_ + r) : 0.0;
-        // Periods are counted, not recomputed from `from`, so round-off cannot repeat one.
+        const double reach = stroke_ + r; // the highest centre the floor can meet
+        const bool above = m.p[2] > reach;
+        double from = above ? time_to_fall_to(m.p[2], m.v[2], m.g, reach) : 0.0;
+        double leaves = above ? kNever : time_to_rise_to(m.p[2], m.v[2], m.g, reach);
+        // Periods are counted, not recomputed from `from`, so round-off cannot repeat one
+        // (but once, when the flight above the stroke is skipped).
         for (double k = std::floor((now + from + phase_) / period_); from <= horizon; ++k) {
             const double start = k * period_ - phase_ - now; // period start, from now
             const double end = std::min(start + period_, horizon);
@@ -33,6 +38,11 @@ class SawToothFloor final : public FloorDrive {
             const double tau = first_contact(gap, std::max(from, start), end);
             if (tau != kNever) return tau;
             from = start + period_;
+            if (from > leaves) { // out of reach until it falls back
+                from = std::max(from, time_to_fall_to(m.p[2], m.v[2], m.g, reach));
+                k = std::floor((now + from + phase_) / period_) - 1;
+                leaves = kNever;
+            }
         }
         return kNever;
     }
