@@ -29,6 +29,11 @@ namespace {
 // Containment violations of a sphere against round-off: positions are kept to ~1e-13.
 constexpr double kContainment = 1e-9;
 
+// An absolute tolerance alone (Approx's margin keeps its default relative one as well).
+Approx within(double target, double margin) {
+    return Approx(target).epsilon(0).margin(margin);
+}
+
 Scene default_scene_with(std::vector<std::string> sets) {
     SceneReader reader(default_scene_text(), "<embedded>", std::move(sets));
     return read_scene(reader);
@@ -38,8 +43,8 @@ Scene default_scene_with(std::vector<std::string> sets) {
 // stops.
 double worst_violation_until(Simulator& sim, double t_end, double step) {
     double worst = testing::worst_violation(sim);
-    for (double t = sim.time() + step; t <= t_end + 0.5 * step; t += step) {
-        sim.advance_to(std::min(t, t_end));
+    while (sim.time() < t_end) {
+        sim.advance_to(std::min(sim.time() + step, t_end));
         worst = std::max(worst, testing::worst_violation(sim));
     }
     return worst;
@@ -202,9 +207,9 @@ TEST_CASE("a large sphere as wide as the hole rattles between its edges as analy
         INFO("t = " << t);
         CHECK(x[0] == box.divider_x());
         CHECK(x[1] ==
-              Approx(bounced_between(x0[1], vy, box.hole_y_min() + r, box.hole_y_max() - r, t))
-                  .margin(1e-9));
-        CHECK(x[2] - box.hole_z_min() - r == Approx(bounce.height(t)).margin(1e-9));
+              within(bounced_between(x0[1], vy, box.hole_y_min() + r, box.hole_y_max() - r, t),
+                     1e-9));
+        CHECK(x[2] - box.hole_z_min() - r == within(bounce.height(t), 1e-9));
         CHECK(testing::worst_violation(sim) < kContainment);
     }
     // Every contact was with the rim: the bottom edge's bounces and the side edges'.
@@ -338,11 +343,11 @@ TEST_CASE("a sphere rolling along the divider's face crosses the hole's rim unto
         const Vec v = sim.velocity_of(0);
         const double kick = 10 * std::sqrt(DBL_EPSILON) * std::hypot(v[1], v[2]);
         CHECK(std::abs(v[0]) < kick);
-        CHECK(x[0] == Approx(box.divider_x() - r).margin(kick * t));
-        CHECK(x[1] == Approx(bounced_between(x0[1], v0[1], r, box.depth - r, t)).margin(1e-9));
+        CHECK(x[0] == within(box.divider_x() - r, kick * t));
+        CHECK(x[1] == within(bounced_between(x0[1], v0[1], r, box.depth - r, t), 1e-9));
         const double height =
             t < v0[2] ? h0 + v0[2] * t - 0.5 * t * t : after_apex.height(t - v0[2]);
-        CHECK(x[2] - r == Approx(height).margin(1e-9));
+        CHECK(x[2] - r == within(height, 1e-9));
         CHECK(testing::worst_violation(sim) < kContainment);
     }
 }
@@ -418,14 +423,14 @@ TEST_CASE("a sphere grazing the hole's bottom edge at its apex hits it at the qu
         // The gap's round-off (~eps times its terms, ~100) over its slope at the root
         // (2 (v_x^2 - b) s, 1.5e-4 at delta = 1e-9) bounds the time's error.
         const double dt = 100 * DBL_EPSILON / (2 * a * s);
-        CHECK(sim.time() == Approx(t_apex - s).margin(10 * dt));
+        CHECK(sim.time() == within(t_apex - s, 10 * dt));
         // Elastic off the edge, normal (-v_x s, 0, b - s^2 / 2) / r, velocity (v_x, 0, s):
         // v_z' ~ (1 + 2 (v_x^2 - b)) s carries the time's error.
         const Vec n{-vx * s / r, 0, (b - 0.5 * s * s) / r};
         const double vn = vx * n[0] + s * n[2];
         const Vec v = sim.velocity_of(0);
         CHECK(v[0] == Approx(vx - 2 * vn * n[0]).epsilon(1e-9));
-        CHECK(v[2] == Approx(s - 2 * vn * n[2]).margin(10 * (1 + 2 * a) * dt));
+        CHECK(v[2] == within(s - 2 * vn * n[2], 10 * (1 + 2 * a) * dt));
     }
 }
 
@@ -453,8 +458,8 @@ TEST_CASE("a sphere meeting a hole corner at a glancing angle rebounds as off th
             CHECK(sim.time() == Approx(flight).epsilon(1e-9));
             const Vec v = sim.velocity_of(0);
             CHECK(v[0] == Approx(-vx).epsilon(1e-6));
-            CHECK(v[1] == Approx(v_at[1]).margin(1e-9));
-            CHECK(v[2] == Approx(v_at[2]).margin(1e-9));
+            CHECK(v[1] == within(v_at[1], 1e-9));
+            CHECK(v[2] == within(v_at[2], 1e-9));
         }
     }
 }
@@ -494,4 +499,132 @@ TEST_CASE("two spheres on near-tangent paths collide at the analytic time or mis
         CHECK(v1[1] == Approx(kick * n[1]).epsilon(1e-5));
         CHECK(distance(sim.position_of(0), sim.position_of(1)) == Approx(sigma).epsilon(1e-12));
     }
+}
+
+namespace {
+
+// A few balls dropped from rest in a tall box, each alone in its column, with their
+// drops above contact. Cells as tall as the box and a box twice as long as a cell on
+// each side keep the balls in one cell away from the divider: floor hits and rebases
+// are the only events.
+struct Columns {
+    System system;
+    EngineOptions options;
+    std::vector<std::uint8_t> species;
+    std::vector<double> position, velocity;
+};
+
+Columns dropped_balls(const std::vector<double>& drops) {
+    Columns c;
+    c.system = plain_system(1, 1);
+    Container& box = c.system.container;
+    box.height = 2 + *std::max_element(drops.begin(), drops.end()) + 10;
+    c.options.cell_size = box.height;
+    box.compartment_width = 2 * c.options.cell_size;
+    box.depth = 10;
+    box.hole_width = box.hole_height = 4;
+    box.hole_center_y = 5;
+    box.hole_center_z = box.height - 3;
+    c.system.species[kSmall].count = static_cast<int>(drops.size());
+    c.system.species[kLarge].count = 0;
+    for (std::size_t k = 0; k < drops.size(); ++k) {
+        c.species.push_back(kSmall);
+        c.position.insert(c.position.end(),
+                          {3.0 + 3.0 * (k % 2), 3.0 + 3.0 * (k / 2 % 2), 1.0 + drops[k]});
+        c.velocity.insert(c.velocity.end(), {0.0, 0.0, 0.0});
+    }
+    return c;
+}
+
+} // namespace
+
+TEST_CASE("balls bouncing for 1e8 time units keep their analytic height and phase", "[extreme]") {
+    // Elastic on a fixed floor: a ball dropped from h bounces back to h, every flight
+    // lasting 2 sqrt(2 h / g). Two million rebases on the way (engine.rebase_interval =
+    // 50). Each hit and each rebase is computed in local time, so the energy only takes
+    // a random walk of round-off steps (a few ulps of h each): the apex stays at h to
+    // 1e-12, and the flights' period to 1e-13, which bounds the phase error at t.
+    const std::vector<double> drops{2000, 5000, 8000};
+    const Columns c = dropped_balls(drops);
+    Simulator sim =
+        Simulator::from_particles(c.system, c.options, c.species, c.position, c.velocity);
+    const double t_end = 1e8;
+    sim.advance_to(t_end);
+    CHECK(sim.time() == t_end);
+    double hits = 0;
+    for (std::size_t k = 0; k < drops.size(); ++k) {
+        const ElasticBounce bounce{drops[k]};
+        const Vec x = sim.position_of(static_cast<int>(k)),
+                  v = sim.velocity_of(static_cast<int>(k));
+        const double height = x[2] - 1.0 + 0.5 * v[2] * v[2]; // the apex of the flight
+        INFO("drop " << drops[k] << ": apex " << height << ", centre " << x[2]);
+        CHECK(height == Approx(drops[k]).epsilon(1e-12));
+        const double phase_error = 1e-13 * t_end * std::sqrt(2 * drops[k]);
+        CHECK(x[2] - 1.0 == within(bounce.height(t_end), phase_error));
+        hits += bounce.hits_by(t_end);
+    }
+    CHECK(static_cast<double>(sim.stats().of(EventType::Floor)) == hits);
+}
+
+TEST_CASE("a saw-tooth of amplitude 1e-6 drives a ball to the zero-amplitude fixed point",
+          "[extreme]") {
+    // The floor rises at v_b through a stroke of 1e-6 (a period of 7e-7) and every hit
+    // obeys v' = (1 + e) v_b - e v, so the bounce converges, by a factor e a hit, to
+    // v* = v_b (1 + e) / (1 - e), the zero-amplitude limit; the hit heights differ from
+    // it by at most A.
+    const double e = 0.5, amplitude = 1e-6;
+    System system = plain_system(1, e);
+    system.drive = {DriveKind::SawTooth, 0.72, amplitude, 1.0};
+    Simulator sim = one_ball(system, {10, 25, 5}, {0, 0, 0});
+    const double v_star = system.drive.floor_speed() * (1 + e) / (1 - e);
+    for (int hit = 0; hit < 60; ++hit) {
+        REQUIRE(run_until_event(sim, {EventType::Floor}, 1e3));
+        INFO("hit " << hit << " at t = " << sim.time());
+        CHECK(sim.floor_height() >= 0);
+        CHECK(sim.floor_height() <= amplitude);
+        CHECK(sim.position_of(0)[2] - 1.0 == within(sim.floor_height(), 1e-12));
+    }
+    // After 60 hits the start is forgotten (0.5^60); what is left is the stroke's part.
+    CHECK(sim.velocity_of(0)[2] == within(v_star, 10 * amplitude));
+}
+
+TEST_CASE("a saw-tooth of amplitude 1e-6 keeps the laws and containment for a gas", "[extreme]") {
+    Scene scene = default_scene_with({"drive.kind=saw-tooth", "drive.amplitude=1e-6"});
+    Simulator sim(scene.system, scene.engine, scene.initial);
+    testing::LawChecker laws{&scene.system, &sim};
+    sim.set_collision_observer(testing::check_law, &laws);
+    const double worst = worst_violation_until(sim, 100, 2);
+    INFO("events " << sim.stats().total() << ", floor " << laws.floors);
+    CHECK(sim.time() == 100);
+    CHECK(laws.floors > 1000);
+    CHECK(laws.worst_normal < 1e-11);
+    CHECK(laws.worst_tangent < 1e-11);
+    CHECK(worst < kContainment);
+}
+
+TEST_CASE("a saw-tooth stroke near the box height is refused or run to its top", "[extreme]") {
+    // The floor at the top of its stroke must leave a large sphere room below the
+    // ceiling: height - 2 r2 = 146 in the default box.
+    CHECK_THROWS_WITH(default_scene_with({"drive.kind=saw-tooth", "drive.amplitude=146"}),
+                      Contains("drive.amplitude") && Contains("leaves no room below the ceiling") &&
+                          Contains("must be below 146"));
+    // Just below: the floor lifts the gas to within 0.1 of the ceiling for a large
+    // sphere and drops away from under it, once a period (145.9 / 1.44 ~ 101). On a floor
+    // moving at a steady speed the spheres come to rest on it as on a fixed one, held
+    // off inelastic collapse by the TC model at ~1 / t_c events a sphere and time unit:
+    // a small gas and t_c = 1e-2 keep that short.
+    Scene scene =
+        default_scene_with({"drive.kind=saw-tooth", "drive.amplitude=145.9", "small.count=40",
+                            "large.count=4", "collisions.contact_duration=1e-2"});
+    Simulator sim(scene.system, scene.engine, scene.initial);
+    testing::LawChecker laws{&scene.system, &sim};
+    sim.set_collision_observer(testing::check_law, &laws);
+    const double period = scene.system.drive.period();
+    const double worst = worst_violation_until(sim, 1.5 * period, period / 100);
+    INFO("events " << sim.stats().total() << ", ceiling " << sim.stats().of(EventType::Ceiling));
+    CHECK(sim.time() == 1.5 * period);
+    CHECK(sim.stats().of(EventType::Ceiling) > 0); // carried up to the ceiling
+    CHECK(laws.worst_normal < 1e-11);
+    CHECK(laws.worst_tangent < 1e-11);
+    CHECK(worst < kContainment);
 }
