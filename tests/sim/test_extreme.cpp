@@ -6,6 +6,7 @@
 #include "invariant_checks.hpp"
 #include "test_support.hpp"
 
+#include "granclock/drives.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/scene.hpp"
 
@@ -627,4 +628,58 @@ TEST_CASE("a saw-tooth stroke near the box height is refused or run to its top",
     CHECK(laws.worst_normal < 1e-11);
     CHECK(laws.worst_tangent < 1e-11);
     CHECK(worst < kContainment);
+}
+
+namespace {
+
+// A saved state of three balls at time `t0`; the first dropped from rest 20 above
+// contact, the second to pass the divider against the hole's bottom edge.
+EngineState three_balls_at(double t0) {
+    EngineState state;
+    state.time = t0;
+    state.species = {kSmall, kSmall, kSmall};
+    state.position = {10, 10, 21, 20, 30, 34.5, 70, 40, 8};
+    state.velocity = {0, 0, 0, 0.5, 0, 0, -0.25, 0.125, 3};
+    state.since_last_collision.assign(3, std::numeric_limits<double>::infinity());
+    std::ostringstream rng;
+    rng << std::mt19937_64(1);
+    state.rng_state = rng.str();
+    return state;
+}
+
+} // namespace
+
+TEST_CASE("a run resumed at t = 1e9 flies as precisely as one at t = 0", "[extreme]") {
+    // At t = 1e9 a double resolves only 1.2e-7; times are kept from the origin of the
+    // rebase grid, so the flights from a state saved at 1e9 are those from the same state
+    // at 0, to round-off. The stops are binary fractions, exact at both origins. The
+    // saw-tooth's period (0.5) divides 1e9, so its phase is the same at both.
+    System fixed = plain_system(1, 1);
+    System saw_tooth = plain_system(1, 0.8);
+    saw_tooth.drive = {DriveKind::SawTooth, 0.5, 0.5, 1.0};
+    for (System system : {fixed, saw_tooth}) {
+        system.species[kSmall].count = 3;
+        system.species[kLarge].count = 0;
+        const double t0 = 1e9;
+        Simulator late(system, {}, three_balls_at(t0));
+        Simulator early(system, {}, three_balls_at(0));
+        INFO(drive_info(system.drive.kind).name);
+        for (const double t : {0.25, 13.5, 137.75, 1000.125}) {
+            late.advance_to(t0 + t);
+            early.advance_to(t);
+            INFO("t = " << t);
+            REQUIRE(late.time() - t0 == t);
+            CHECK(late.stats().total() == early.stats().total());
+            for (int i = 0; i < 3; ++i)
+                for (int d = 0; d < 3; ++d) {
+                    CHECK(late.position_of(i)[d] == within(early.position_of(i)[d], 1e-12));
+                    CHECK(late.velocity_of(i)[d] == within(early.velocity_of(i)[d], 1e-12));
+                }
+            CHECK(late.floor_height() == within(early.floor_height(), 1e-12));
+            if (system.drive.kind == DriveKind::ZeroAmplitude)
+                CHECK(late.position_of(0)[2] - 1 == within(ElasticBounce{20}.height(t), 1e-9));
+        }
+        CHECK(late.stats().of(EventType::HoleEdge) + late.stats().of(EventType::DividerFace) > 0);
+        CHECK(late.stats().of(EventType::Floor) > 50);
+    }
 }
