@@ -266,8 +266,8 @@ std::vector<double> dense_bed(const Container& box, double r, int layers, double
     std::uniform_real_distribution<double> shift(-jitter, jitter);
     std::vector<double> x;
     for (const double x_min : {r, box.divider_x() + r}) {
-        const int nx = static_cast<int>((box.divider_x() - 2 * r) / half) + 1;
-        const int ny = static_cast<int>((box.depth - 2 * r) / half) + 1;
+        const int nx = static_cast<int>((box.divider_x() - 2 * (r + jitter)) / half) + 1;
+        const int ny = static_cast<int>((box.depth - 2 * (r + jitter)) / half) + 1;
         for (int k = 0; k < layers; ++k)
             for (int j = 0; j < ny; ++j)
                 for (int i = 0; i < nx; ++i)
@@ -378,19 +378,23 @@ TEST_CASE("a sphere grazing a vertical hole edge hits it or misses it as the geo
         INFO("b = r (1 - " << delta << ")");
         if (delta < 0) {
             CHECK_FALSE(first.seen);
-            CHECK(sim.position_of(0)[0] == Approx(x_start + vx * 9.5));
+            CHECK(sim.position_of(0)[0] == within(x_start + vx * 9.5, 1e-12));
             continue;
         }
         REQUIRE(first.seen);
         const auto& c = first.record;
         const double dx = std::sqrt(r * r - b * b);
         CHECK(c.type == EventType::HoleEdge);
-        CHECK(c.time == Approx((10 - dx) / vx).epsilon(1e-12));
-        // Elastic, normal (-dx, b, 0) / r from the edge: v' = v - 2 (v.n) n.
+        // The gap's round-off (~eps times its terms, ~100) over its slope at the root
+        // (2 v_x dx, 1.8e-4 at delta = 1e-9) bounds the time's error.
+        const double dt = 100 * DBL_EPSILON / (2 * vx * dx);
+        CHECK(c.time == within((10 - dx) / vx, 10 * dt));
+        // Elastic, normal (-dx, b, 0) / r from the edge: v' = v - 2 (v.n) n; the kick
+        // along y, 2 v_x dx b / r^2, carries the time's error through dx.
         const Vec n{-dx / r, b / r, 0};
         const double vn = vx * n[0];
         CHECK(c.va_after[0] == Approx(vx - 2 * vn * n[0]).epsilon(1e-12));
-        CHECK(c.va_after[1] == Approx(-2 * vn * n[1]).epsilon(1e-5));
+        CHECK(c.va_after[1] == within(-2 * vn * n[1], 10 * 2 * vx * vx * dt));
     }
 }
 
