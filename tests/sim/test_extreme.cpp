@@ -128,10 +128,16 @@ TEST_CASE("an elastic gas on a fixed floor conserves energy at every collision a
         },
         &check);
     const double e0 = sim.energy().total();
-    sim.advance_events(200'000);
+    double worst = 0;
+    for (int block = 0; block < 4; ++block) {
+        sim.advance_events(50'000);
+        worst = std::max(worst, testing::worst_violation(sim));
+    }
     const double events = static_cast<double>(sim.stats().total());
     const double drift = std::abs(sim.energy().total() - e0) / e0;
     INFO("events " << events << ", worst per collision " << check.worst << ", drift " << drift);
+    CHECK(sim.stats().of(EventType::HoleEdge) > 0);
+    CHECK(worst < kContainment);
     CHECK(check.worst < 16 * DBL_EPSILON);
     // Round-off of random sign: a random walk of ~eps steps, with room to spare.
     CHECK(drift < 10 * std::sqrt(events) * DBL_EPSILON);
@@ -376,6 +382,7 @@ TEST_CASE("a sphere grazing a vertical hole edge hits it or misses it as the geo
             &first);
         sim.advance_to(9.5); // before the far side wall
         INFO("b = r (1 - " << delta << ")");
+        CHECK(testing::worst_violation(sim) < kContainment);
         if (delta < 0) {
             CHECK_FALSE(first.seen);
             CHECK(sim.position_of(0)[0] == within(x_start + vx * 9.5, 1e-12));
@@ -417,6 +424,7 @@ TEST_CASE("a sphere grazing the hole's bottom edge at its apex hits it at the qu
             sim,
             {EventType::HoleEdge, EventType::DividerFace, EventType::HoleCorner, EventType::Floor},
             t_apex + 3);
+        CHECK(testing::worst_violation(sim) < kContainment);
         if (delta < 0) {
             CHECK_FALSE(hit);
             continue;
@@ -460,6 +468,7 @@ TEST_CASE("a sphere meeting a hole corner at a glancing angle rebounds as off th
                                      EventType::HoleCorner, EventType::Floor},
                                     2 * flight));
             CHECK(sim.stats().of(EventType::Floor) == 0);
+            CHECK(testing::worst_violation(sim) < kContainment);
             CHECK(sim.time() == Approx(flight).epsilon(1e-9));
             const Vec v = sim.velocity_of(0);
             CHECK(v[0] == Approx(-vx).epsilon(1e-6));
@@ -485,6 +494,7 @@ TEST_CASE("two spheres on near-tangent paths collide at the analytic time or mis
         const double along = std::sqrt(std::max(0.0, sigma * sigma - b * b));
         const double t_contact = (gap0 - along) / (2 * v);
         const bool hit = run_until_event(sim, {EventType::Pair}, t_contact + 1);
+        CHECK(testing::worst_violation(sim) < kContainment);
         if (delta < 0) {
             CHECK_FALSE(hit);
             CHECK(sim.velocity_of(0)[0] == v);
