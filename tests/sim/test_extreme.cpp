@@ -343,12 +343,13 @@ TEST_CASE("a sphere rolling along the divider's face crosses the hole's rim unto
     // z: thrown up from 20 - r above contact at 6.5, bouncing elastically from then on.
     const double h0 = x0[2] - r, apex = h0 + 0.5 * v0[2] * v0[2];
     const ElasticBounce after_apex{apex};
+    // The touches come while the sphere rises (t <= 10), never faster than it starts.
+    const double kick = 10 * std::sqrt(DBL_EPSILON) * std::hypot(v0[1], v0[2]);
     for (double t = 0.5; t <= 60; t += 0.5) {
         sim.advance_to(t);
         const Vec x = sim.position_of(0);
         INFO("t = " << t);
         const Vec v = sim.velocity_of(0);
-        const double kick = 10 * std::sqrt(DBL_EPSILON) * std::hypot(v[1], v[2]);
         CHECK(std::abs(v[0]) < kick);
         CHECK(x[0] == within(box.divider_x() - r, kick * t));
         CHECK(x[1] == within(bounced_between(x0[1], v0[1], r, box.depth - r, t), 1e-9));
