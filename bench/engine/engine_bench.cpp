@@ -135,9 +135,12 @@ void report_scaling(std::uint64_t events, double warmup) {
         const Scene scaled = scaled_scene(n);
         Simulator big(scaled.system, scaled.engine, scaled.initial);
         big.advance_to(warmup);
-        const double cost = measure(big, events, 3).ns_per_event;
+        const Rates rates = measure(big, events, 3);
+        const double cost = rates.ns_per_event;
         if (n == 400) base_cost = cost;
         std::printf("ns_per_event_N%d: %.1f\n", n, cost);
+        std::printf("collisions_per_event_N%d: %.4f\n", n,
+                    rates.collisions_per_second / rates.events_per_second);
         std::printf("cost_ratio_N%d_vs_N400: %.2f\n", n, cost / base_cost);
     }
 }
