@@ -129,19 +129,21 @@ void report_floors(bool quick) {
 // The per-N cost: the box widened to keep the density, each run warmed up for the same
 // simulated time as the default scene's figure, so that every N is measured in its
 // steady state and not just after the random placement.
-void report_scaling(std::uint64_t events, double warmup) {
+// `label` and `vb` pick the state: the default gas, or the clustered one.
+void report_scaling(std::uint64_t events, double warmup, const std::string& label, double vb) {
     double base_cost = 0;
     for (int n : {400, 4000, 40000}) {
-        const Scene scaled = scaled_scene(n);
+        Scene scaled = scaled_scene(n);
+        scaled.system.drive.vb = vb;
         Simulator big(scaled.system, scaled.engine, scaled.initial);
         big.advance_to(warmup);
         const Rates rates = measure(big, events, 3);
         const double cost = rates.ns_per_event;
         if (n == 400) base_cost = cost;
-        std::printf("ns_per_event_N%d: %.1f\n", n, cost);
-        std::printf("collisions_per_event_N%d: %.4f\n", n,
+        std::printf("%sns_per_event_N%d: %.1f\n", label.c_str(), n, cost);
+        std::printf("%scollisions_per_event_N%d: %.4f\n", label.c_str(), n,
                     rates.collisions_per_second / rates.events_per_second);
-        std::printf("cost_ratio_N%d_vs_N400: %.2f\n", n, cost / base_cost);
+        std::printf("%scost_ratio_N%d_vs_N400: %.2f\n", label.c_str(), n, cost / base_cost);
     }
 }
 
@@ -201,7 +203,9 @@ int main(int argc, char** argv) {
                             "small.count=300", "large.count=100"});
             report_scene(label.c_str(), thermal, warmup, events, repeats, false);
         }
-    if (wanted(only, "scaling")) report_scaling(events, warmup);
+    if (wanted(only, "scaling")) report_scaling(events, warmup, "", scene.system.drive.vb);
+    if (wanted(only, "scaling-clustered"))
+        report_scaling(events, quick ? 500.0 : 2000.0, "clustered_", 0.40);
     if (wanted(only, "cells")) report_cell_sizes(events / 2, warmup);
     if (wanted(only, "floors")) report_floors(quick);
     return 0;
