@@ -59,7 +59,7 @@ range = [0, 40]
 times = [300, 100.5]
 width = 640
 height = 480
-samples = 2
+samples = 16
 folder = "figs"
 )",
                        "test.toml");
@@ -73,7 +73,7 @@ folder = "figs"
     CHECK(o.colours.by == ColourBy::Height);
     CHECK(o.colours.range == std::array<double, 2>{0.0, 40.0});
     CHECK(o.width == 640);
-    CHECK(o.samples == 2);
+    CHECK(o.samples == 16);
     CHECK(stills.times == std::vector<double>{100.5, 300.0});
     CHECK(stills.path_for("fig1", 100.5) == "figs/fig1_t100.5.png");
 }
@@ -92,6 +92,8 @@ TEST_CASE("bad render keys are errors naming the key") {
     CHECK_THAT(error_of("[camera]\npreset = \"top\"\n"), Catch::Contains("camera.preset"));
     CHECK_THAT(error_of("[camera]\neye = [0, 0, 1]\n"), Catch::Contains("camera.target"));
     CHECK_THAT(error_of("[stills]\nsamples = 3\n"), Catch::Contains("stills.samples"));
+    CHECK_THAT(error_of("[stills]\nsamples = 12\n"), Catch::Contains("1, 2, 4, 8 or 16"));
+    CHECK_THAT(error_of("[stills]\nsamples = 32\n"), Catch::Contains("stills.samples"));
     CHECK_THAT(error_of("[stills]\ntimes = [-1]\n"), Catch::Contains("stills.times"));
     CHECK_THAT(error_of("[colours]\nrange = [5, 1]\n"), Catch::Contains("colours.range"));
 }

@@ -1,5 +1,6 @@
 // Pictures from the renderer, measured against the pinhole model and the colours asked.
 #include "granclock/errors.hpp"
+#include "granclock/frame_check.hpp"
 #include "granclock/render.hpp"
 
 #include <catch2/catch.hpp>
@@ -246,4 +247,116 @@ TEST_CASE("a strip puts the panels side by side with a label under each") {
         CHECK(ink > 20);
         CHECK(strip.pixel(panel * o.width + 2, strip.height - 2)[0] == 255);
     }
+}
+
+namespace {
+
+// A dozen spheres across the view and the divider's edges: outlines at every angle.
+Spheres outlines() {
+    Spheres s;
+    for (int i = 0; i < 12; ++i)
+        s.add(i % 3 == 0 ? kLarge : kSmall,
+              {14.0 + 2.2 * i, 25.0 + (i % 4) * 3.0, 67.0 + (i % 5) * 3.7});
+    return s;
+}
+
+double mean_difference(const Image& a, const Image& b) {
+    double sum = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i)
+        sum += std::abs(int(a.rgba[i]) - int(b.rgba[i]));
+    return sum / double(a.rgba.size());
+}
+
+// The pixels on an outline of `reference`: a channel differs by more than 16 from the
+// pixel to the right or below. Elsewhere every sample count gives the same colour up
+// to rounding, which would hide the differences anti-aliasing makes.
+std::vector<int> outline_pixels(const Image& reference) {
+    std::vector<int> pixels;
+    for (int y = 0; y + 1 < reference.height; ++y)
+        for (int x = 0; x + 1 < reference.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const int v = reference.pixel(x, y)[c];
+                if (std::abs(v - reference.pixel(x + 1, y)[c]) > 16 ||
+                    std::abs(v - reference.pixel(x, y + 1)[c]) > 16) {
+                    pixels.push_back(y * reference.width + x);
+                    break;
+                }
+            }
+    return pixels;
+}
+
+double mean_difference_at(const Image& a, const Image& b, const std::vector<int>& pixels) {
+    double sum = 0;
+    for (int p : pixels)
+        for (int c = 0; c < 3; ++c)
+            sum += std::abs(int(a.rgba[4 * p + c]) - int(b.rgba[4 * p + c]));
+    return sum / (3.0 * double(pixels.size()));
+}
+
+} // namespace
+
+TEST_CASE("downsample averages each block, rounding to nearest") {
+    Image big(4, 2);
+    const std::uint8_t values[] = {0, 10, 200, 201, 1, 10, 255, 255};
+    for (int i = 0; i < 8; ++i)
+        big.pixel(i % 4, i / 4)[1] = values[i];
+    const Image small = downsample(big, 2);
+    REQUIRE(small.width == 2);
+    REQUIRE(small.height == 1);
+    CHECK(int(small.pixel(0, 0)[1]) == 5);   // 21 / 4 = 5.25
+    CHECK(int(small.pixel(1, 0)[1]) == 228); // 911 / 4 = 227.75
+    CHECK_THROWS_AS(downsample(big, 3), InputError);
+}
+
+TEST_CASE("more samples come closer to a supersampled reference") {
+    const Spheres s = outlines();
+    RenderOptions o = white_picture();
+    o.width = 160;
+    o.height = 120;
+    o.colours = Colours{};
+    o.colours.key = false;
+    o.edge_width = 1.5;
+    Renderer renderer;
+    // 16 samples at four times the width and height: 256 samples per final pixel.
+    RenderOptions large = o;
+    large.width *= 4;
+    large.height *= 4;
+    large.edge_width *= 4;
+    large.samples = 16;
+    const Image reference = downsample(renderer.draw(s.view(), large), 4);
+    const std::vector<int> outline = outline_pixels(reference);
+    REQUIRE(outline.size() > 500);
+    std::vector<double> error;
+    for (int samples : {1, 2, 4, 8, 16}) {
+        o.samples = samples;
+        error.push_back(mean_difference_at(renderer.draw(s.view(), o), reference, outline));
+    }
+    INFO(outline.size() << " outline pixels; mean |difference| at 1, 2, 4, 8, 16 samples: "
+                        << error[0] << " " << error[1] << " " << error[2] << " " << error[3] << " "
+                        << error[4]);
+    for (std::size_t k = 1; k < 4; ++k)
+        CHECK(error[k] < error[k - 1]);
+    CHECK(error[4] <= error[3]);      // 16 gain little over 8 (seen: 2.8 against 3.0)
+    CHECK(error[3] < 0.5 * error[2]); // 8 halve the error of 4 at least
+}
+
+TEST_CASE("2, 8 and 16 samples keep the picture's size and colours") {
+    const Spheres s = outlines();
+    RenderOptions o = white_picture();
+    o.colours = Colours{};
+    o.colours.key = false;
+    Renderer renderer;
+    const Image four = renderer.draw(s.view(), o);
+    for (int samples : {2, 8, 16}) {
+        o.samples = samples;
+        const Image image = renderer.draw(s.view(), o);
+        REQUIRE(image.width == four.width);
+        REQUIRE(image.height == four.height);
+        // The same picture up to the outlines (of 2 samples, one thin edge pixel may lie
+        // beyond check-frame's default tolerance).
+        CHECK(mean_difference(image, four) < 1.0);
+        if (samples > 4) CHECK(compare_images(image, four, Tolerance{}).passed);
+    }
+    o.samples = 32;
+    CHECK_THROWS_AS(renderer.draw(s.view(), o), InputError);
 }

@@ -3,6 +3,7 @@
 #include "granclock/png.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -97,8 +98,9 @@ RenderOptions read_render_options(SceneReader& reader) {
     options.colours = read_colours(reader);
     options.width = static_cast<int>(reader.integer("stills.width", options.width, 16, 16384));
     options.height = static_cast<int>(reader.integer("stills.height", options.height, 16, 16384));
-    options.samples = static_cast<int>(reader.integer("stills.samples", options.samples, 1, 4));
-    if (options.samples == 3) throw reader.error("stills.samples", "expected 1, 2 or 4");
+    options.samples = static_cast<int>(reader.integer("stills.samples", options.samples, 1, 16));
+    if (std::popcount(static_cast<unsigned>(options.samples)) != 1)
+        throw reader.error("stills.samples", "expected 1, 2, 4, 8 or 16");
     return options;
 }
 

@@ -147,7 +147,89 @@ void attribute(const Functions& gl, GLuint index, int components, int stride, in
     gl.VertexAttribDivisor(index, divisor);
 }
 
+// How a sample count is met. llvmpipe multisamples only at 4 per pixel (asked for 2 it
+// gives 4), so 2, 8 and 16 add passes: the picture drawn `passes` times, the camera
+// shifted by a fraction of a pixel each time, and the passes averaged. The shifts put
+// every sample in its own row and column of the pixel (n-rooks): within the pixel for
+// 2, within the quarter-pixel strata of the 4 multisamples for 8 and 16.
+struct Sampling {
+    int passes = 1;
+    int multisamples = 1;
+};
+
+Sampling sampling_for(int samples) {
+    switch (samples) {
+    case 1:
+        return {1, 1};
+    case 2:
+        return {2, 1};
+    case 4:
+        return {1, 4};
+    case 8:
+        return {2, 4};
+    case 16:
+        return {4, 4};
+    default:
+        throw InputError("render: samples must be 1, 2, 4, 8 or 16, not " +
+                         std::to_string(samples));
+    }
+}
+
+// The shift of pass k in pixels: x spread evenly over one stratum, y the same reversed.
+std::array<double, 2> pass_offset(Sampling sampling, int k) {
+    const double stratum = sampling.multisamples == 4 ? 0.25 : 1.0;
+    auto spread = [&](int i) {
+        return stratum * (2 * i + 1 - sampling.passes) / (2.0 * sampling.passes);
+    };
+    return {spread(k), spread(sampling.passes - 1 - k)};
+}
+
+// `view` moved by (dx, dy) pixels on a width x height picture: normalized device x is
+// clip x / clip w, so adding a multiple of the projection's last row to its first
+// (second) shifts the whole picture alike.
+View shifted(View view, double dx, double dy, int width, int height) {
+    auto& m = view.projection; // column-major: element (row, column) at [4 * column + row]
+    for (int column = 0; column < 4; ++column) {
+        m[4 * column + 0] += 2.0 * dx / width * m[4 * column + 3];
+        m[4 * column + 1] += 2.0 * dy / height * m[4 * column + 3];
+    }
+    return view;
+}
+
 } // namespace
+
+namespace {
+
+// downsample() into `out`, which keeps its storage when it already has the size.
+void average_blocks(const Image& image, int factor, Image& out) {
+    if (factor < 1 || image.width % factor != 0 || image.height % factor != 0)
+        throw InputError("render: cannot average " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + " in blocks of " + std::to_string(factor));
+    if (out.width != image.width / factor || out.height != image.height / factor)
+        out = Image(image.width / factor, image.height / factor);
+    const int area = factor * factor;
+    std::vector<int> sums(static_cast<std::size_t>(out.width) * 4);
+    for (int y = 0; y < out.height; ++y) {
+        std::fill(sums.begin(), sums.end(), 0);
+        for (int dy = 0; dy < factor; ++dy) {
+            const std::uint8_t* row = image.pixel(0, factor * y + dy);
+            for (int x = 0; x < image.width; ++x)
+                for (int c = 0; c < 4; ++c)
+                    sums[4 * (x / factor) + c] += row[4 * x + c];
+        }
+        std::uint8_t* target = out.pixel(0, y);
+        for (std::size_t i = 0; i < sums.size(); ++i)
+            target[i] = static_cast<std::uint8_t>((sums[i] + area / 2) / area);
+    }
+}
+
+} // namespace
+
+Image downsample(const Image& image, int factor) {
+    Image out;
+    average_blocks(image, factor, out);
+    return out;
+}
 
 struct Renderer::Impl {
     std::unique_ptr<gl::Context> context;
@@ -159,6 +241,8 @@ struct Renderer::Impl {
     int max_samples = 1, max_size = 0;
     std::string renderer_name;
     std::vector<float> spheres, lines, flats; // per-frame records, reused
+    Image pass;                               // one pass of several (2, 8, 16 samples)
+    std::vector<std::uint16_t> sums;          // the passes added up
 
     const Functions& gl() const { return context->gl(); }
     void create();
@@ -170,6 +254,9 @@ struct Renderer::Impl {
     void upload(GLuint buffer, const std::vector<float>& data);
     void render(const View& view, const RenderOptions& options);
     void read_back(Image& out);
+    // The mean of sampling.passes pictures, each with the camera shifted (pass_offset).
+    void render_passes(const View& view, const RenderOptions& options, Sampling sampling,
+                       Image& out);
     ~Impl();
 };
 
@@ -380,6 +467,23 @@ void Renderer::Impl::read_back(Image& out) {
     }
 }
 
+void Renderer::Impl::render_passes(const View& view, const RenderOptions& options,
+                                   Sampling sampling, Image& out) {
+    sums.assign(static_cast<std::size_t>(options.width) * options.height * 4, 0);
+    for (int k = 0; k < sampling.passes; ++k) {
+        const auto [dx, dy] = pass_offset(sampling, k);
+        render(shifted(view, dx, dy, options.width, options.height), options);
+        read_back(pass);
+        for (std::size_t i = 0; i < sums.size(); ++i)
+            sums[i] = static_cast<std::uint16_t>(sums[i] + pass.rgba[i]);
+    }
+    if (out.width != options.width || out.height != options.height)
+        out = Image(options.width, options.height);
+    const int half = sampling.passes / 2;
+    for (std::size_t i = 0; i < sums.size(); ++i)
+        out.rgba[i] = static_cast<std::uint8_t>((sums[i] + half) / sampling.passes);
+}
+
 Renderer::Impl::~Impl() {
     if (!context) return;
     context->make_current();
@@ -407,9 +511,7 @@ std::string Renderer::gl_renderer() const {
 
 void Renderer::draw(const FrameView& frame, const RenderOptions& options, Image& out) {
     check_frame_view(frame, options);
-    if (options.samples != 1 && options.samples != 2 && options.samples != 4)
-        throw InputError("render: samples must be 1, 2 or 4, not " +
-                         std::to_string(options.samples));
+    const Sampling sampling = sampling_for(options.samples);
     Impl& r = *impl_;
     if (!r.context) r.create();
     r.context->make_current();
@@ -418,19 +520,24 @@ void Renderer::draw(const FrameView& frame, const RenderOptions& options, Image&
         throw InputError("render: picture size " + std::to_string(options.width) + "x" +
                          std::to_string(options.height) + " is outside 1.." +
                          std::to_string(r.max_size) + " per side");
-    if (options.samples > r.max_samples)
-        throw InputError("render: " + std::to_string(options.samples) + " samples asked, " +
-                         r.renderer_name + " allows " + std::to_string(r.max_samples));
+    if (sampling.multisamples > r.max_samples)
+        throw InputError("render: " + std::to_string(sampling.multisamples) +
+                         " multisamples needed, " + r.renderer_name + " allows " +
+                         std::to_string(r.max_samples));
 
-    r.ensure_framebuffers(options.width, options.height, options.samples);
+    r.ensure_framebuffers(options.width, options.height, sampling.multisamples);
     const std::array<double, 2> scale = r.fill_spheres(frame, options.colours);
     r.fill_container(frame, options.colours);
     r.upload(r.sphere_buffer, r.spheres);
     r.upload(r.line_buffer, r.lines);
     r.upload(r.flat_buffer, r.flats);
     const View view = make_view(options.camera, *frame.container, options.width, options.height);
-    r.render(view, options);
-    r.read_back(out);
+    if (sampling.passes == 1) {
+        r.render(view, options);
+        r.read_back(out);
+    } else {
+        r.render_passes(view, options, sampling, out);
+    }
     if (options.colours.key) detail::draw_key(out, frame, options, scale);
 }
 

@@ -58,7 +58,10 @@ struct Colours {
 struct RenderOptions {
     int width = 1280;
     int height = 720;
-    int samples = 4; // multisample anti-aliasing, shaded per sample: 1 (off), 2 or 4
+    // Anti-aliasing samples per pixel: 1 (off), 2, 4, 8 or 16. 4 is one multisampled
+    // pass shaded per sample; 2, 8 and 16 average 2, 2 and 4 passes (1, 4 and 4
+    // multisamples each) drawn with the camera shifted by a fraction of a pixel.
+    int samples = 4;
     Camera camera;
     Colours colours;
     double edge_width = 0.0; // container edges in pixels; 0: height / 500, at least 1.5
@@ -106,6 +109,10 @@ class Renderer {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// Each factor x factor block of `image` averaged into one pixel (a picture drawn at
+// factor times the size, brought down: supersampling). The size must divide by factor.
+Image downsample(const Image& image, int factor);
 
 // Panels side by side with a label under each, e.g. "(b1)".."(b5)" as in Fig. 1(b).
 // Each panel is options.width x options.height; the label band adds height / 8.
