@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -479,9 +480,11 @@ void Renderer::Impl::render_passes(const View& view, const RenderOptions& option
     }
     if (out.width != options.width || out.height != options.height)
         out = Image(options.width, options.height);
+    // passes is 2 or 4: a shift, not a division per byte.
+    const int shift = std::countr_zero(static_cast<unsigned>(sampling.passes));
     const int half = sampling.passes / 2;
     for (std::size_t i = 0; i < sums.size(); ++i)
-        out.rgba[i] = static_cast<std::uint8_t>((sums[i] + half) / sampling.passes);
+        out.rgba[i] = static_cast<std::uint8_t>((sums[i] + half) >> shift);
 }
 
 Renderer::Impl::~Impl() {
