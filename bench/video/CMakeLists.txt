@@ -4,6 +4,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(bench_movie bench_movie.cpp)
-target_link_libraries(bench_movie PRIVATE granclock_capture granclock_engine granclock_scene
+target_link_libraries(bench_movie PRIVATE granclock_capture granclock_engine granclock_scene granclock_files
                                           PkgConfig::BENCH_CAIRO)
 granclock_warnings(bench_movie)

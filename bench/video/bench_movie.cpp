@@ -2,14 +2,22 @@
 // same movie costs the way users make one without granclock (PNG files, then the
 // ffmpeg program). Prints "name: value" lines.
 //
+// bench_movie --quality FILE [frames]: what each encoder setting costs and loses. The
+// default scene is filmed live (as above) losslessly (FFV1); those frames are encoded
+// again by the program's MovieWriter for each codec, preset and CRF (the median wall
+// time of 5), decoded with libavcodec and compared with them: PSNR over all frames and
+// the worst frame's, encode fps, file size. The markdown table goes to FILE.
+//
 // Stages are timed alone on one thread: simulating one movie frame interval of the
 // default scene, rendering it (OSMesa), plotting and layout, colour conversion and
 // encoding. The live movie of `granclock run --movie` is then timed end to end with the
 // program's own MovieRecorder fed by a Simulator; a synthetic 3D view (moving
 // rectangles) isolates the plotting and encoding part and drives the PNG + ffmpeg route.
+#include "granclock/atomic_file.hpp"
 #include "granclock/capture.hpp"
 #include "granclock/movie_frame.hpp"
 #include "granclock/movie_pipeline.hpp"
+#include "granclock/movie_reader.hpp"
 #include "granclock/render.hpp"
 #include "granclock/render_scene.hpp"
 #include "granclock/samplers.hpp"
@@ -28,6 +36,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <thread>
@@ -187,10 +196,11 @@ struct DefaultScene {
 
 // `granclock run --movie` without the run file: the run loop over a Simulator with a
 // count sampler (at the scene's count interval) and the movie sampler.
-double live_movie_fps(const DefaultScene& d, const Setup& s, int frames) {
+double live_movie_fps(const DefaultScene& d, const EncoderSettings& encoder,
+                      const std::string& path, int frames) {
     MovieSettings movie = d.movie;
-    movie.file = (s.folder / "live.mp4").string();
-    movie.encoder = s.encoder;
+    movie.file = path;
+    movie.encoder = encoder;
     Simulator sim(d.scene.system, d.scene.engine, d.scene.initial);
     SimulatedTrajectory trajectory(sim);
     const double start = wall_seconds();
@@ -205,9 +215,148 @@ double live_movie_fps(const DefaultScene& d, const Setup& s, int frames) {
     return frames / (wall_seconds() - start);
 }
 
+// One encoder setting of the quality table.
+struct Encoding {
+    std::string codec, preset;
+    int crf;
+    std::string extension;
+};
+
+// x264 at four presets and three CRFs, its default (veryfast, 20), AV1 and VP9 around
+// their defaults (35 and 32) at the default speed and one slower; x264 at CRF 0
+// (lossless in yuv420p: what the colour conversion alone loses) and FFV1 (lossless RGB:
+// the check of the comparison itself, an infinite PSNR).
+const std::vector<Encoding>& quality_cases() {
+    static const std::vector<Encoding> cases = [] {
+        std::vector<Encoding> c{{"libx264", "ultrafast", 0, ".mp4"}};
+        for (const char* preset : {"ultrafast", "veryfast", "medium", "slow"})
+            for (int crf : {18, 23, 28})
+                c.push_back({"libx264", preset, crf, ".mp4"});
+        c.push_back({"libx264", "veryfast", 20, ".mp4"});
+        for (int crf : {28, 35, 45})
+            c.push_back({"libsvtav1", "10", crf, ".webm"});
+        c.push_back({"libsvtav1", "8", 35, ".webm"});
+        for (int crf : {24, 32, 40})
+            c.push_back({"libvpx-vp9", "6", crf, ".webm"});
+        c.push_back({"libvpx-vp9", "4", 32, ".webm"});
+        c.push_back({"ffv1", "", -1, ".mkv"});
+        return c;
+    }();
+    return cases;
+}
+
+double median(std::vector<double> values) {
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+}
+
+// Sum of squared RGB differences and the number of values compared.
+struct SquaredError {
+    double sum = 0;
+    double count = 0;
+    double psnr_db() const { return 10 * std::log10(255.0 * 255.0 * count / sum); }
+};
+
+SquaredError squared_rgb_error(const Image& a, const Image& b) {
+    SquaredError e;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i)
+        if (i % 4 != 3) {
+            const double d = double(a.rgba[i]) - double(b.rgba[i]);
+            e.sum += d * d;
+            e.count += 1;
+        }
+    return e;
+}
+
+struct QualityRow {
+    double encode_seconds = 0; // median
+    std::uintmax_t bytes = 0;
+    double psnr_db = 0;        // over every frame's RGB values
+    double worst_frame_db = 0; // the lowest frame PSNR
+};
+
+QualityRow measure_encoding(const std::vector<Image>& frames, const Encoding& e,
+                            const std::filesystem::path& folder, int repeats) {
+    EncoderSettings settings;
+    settings.codec = e.codec;
+    settings.preset = e.preset;
+    settings.crf = e.crf;
+    settings.width = frames.front().width;
+    settings.height = frames.front().height;
+    const std::string path = (folder / ("quality" + e.extension)).string();
+    std::vector<double> seconds;
+    for (int k = 0; k < repeats; ++k) {
+        const double start = wall_seconds();
+        MovieWriter writer(path, settings);
+        for (const Image& frame : frames)
+            writer.write(frame);
+        writer.finish();
+        seconds.push_back(wall_seconds() - start);
+    }
+    QualityRow row;
+    row.encode_seconds = median(seconds);
+    row.bytes = std::filesystem::file_size(path);
+    SquaredError total;
+    row.worst_frame_db = INFINITY;
+    std::size_t index = 0;
+    const MovieInfo info = read_movie(path, [&](const Image& decoded) {
+        const SquaredError frame = squared_rgb_error(decoded, frames.at(index++));
+        total.sum += frame.sum;
+        total.count += frame.count;
+        row.worst_frame_db = std::min(row.worst_frame_db, frame.psnr_db());
+    });
+    if (std::size_t(info.frames) != frames.size())
+        throw std::runtime_error(path + ": " + std::to_string(info.frames) + " frames decoded, " +
+                                 std::to_string(frames.size()) + " written");
+    row.psnr_db = total.psnr_db();
+    return row;
+}
+
+int encoder_quality(const std::string& table_path, int frame_count) {
+    constexpr int kRepeats = 5;
+    const DefaultScene scene;
+    const auto folder =
+        std::filesystem::temp_directory_path() / ("granclock-quality-" + std::to_string(getpid()));
+    std::filesystem::create_directories(folder);
+    EncoderSettings lossless;
+    lossless.codec = "ffv1";
+    const std::string source = (folder / "source.mkv").string();
+    live_movie_fps(scene, lossless, source, frame_count);
+    std::vector<Image> frames;
+    read_movie(source, [&](const Image& frame) { frames.push_back(frame); });
+    std::printf("frames: %zu of %dx%d (the default scene's live movie, t = 0..%g)\n", frames.size(),
+                frames.front().width, frames.front().height,
+                (frame_count - 1) * scene.movie.frame_interval);
+    const double seconds_of_movie = frames.size() / lossless.fps;
+    std::string table = "| codec | preset | CRF | PSNR (dB) | worst frame (dB) | encode fps "
+                        "(median of 5) | kbit/s at 30 fps | file (KiB) |\n"
+                        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const Encoding& e : quality_cases()) {
+        const QualityRow r = measure_encoding(frames, e, folder, kRepeats);
+        const double fps = frames.size() / r.encode_seconds;
+        const double kbits = 8e-3 * r.bytes / seconds_of_movie;
+        std::printf("%s_%s_crf%d: psnr %.2f dB, worst frame %.2f dB, %.2f fps, %ju bytes\n",
+                    e.codec.c_str(), e.preset.c_str(), e.crf, r.psnr_db, r.worst_frame_db, fps,
+                    r.bytes);
+        std::fflush(stdout);
+        char line[256];
+        std::snprintf(line, sizeof line, "| %s | %s | %d | %.2f | %.2f | %.2f | %.0f | %.0f |\n",
+                      e.codec.c_str(), e.preset.c_str(), e.crf, r.psnr_db, r.worst_frame_db, fps,
+                      kbits, r.bytes / 1024.0);
+        table += line;
+    }
+    write_atomically(table_path,
+                     [&](const std::string& partial) { std::ofstream(partial) << table; });
+    std::printf("wrote %s\n", table_path.c_str());
+    std::filesystem::remove_all(folder);
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 2 && std::strcmp(argv[1], "--quality") == 0)
+        return encoder_quality(argv[2], argc > 3 ? std::max(10, std::atoi(argv[3])) : 40);
     const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 90;
     Setup s;
     s.encoder.preset = "veryfast";
@@ -281,7 +430,8 @@ int main(int argc, char** argv) {
     const double live_bound = std::min(cores / live_summed, 1 / sim_cpu);
     std::printf("cpu_ms_per_frame_total_live: %.2f\n", 1e3 * live_summed);
     std::printf("fps_bound_live: %.2f\n", live_bound);
-    const double live_fps = live_movie_fps(scene, s, frames);
+    const double live_fps =
+        live_movie_fps(scene, s.encoder, (s.folder / "live.mp4").string(), frames);
     std::printf("fps_live_movie_end_to_end: %.2f\n", live_fps);
     std::printf("fraction_of_bound_live: %.3f\n", live_fps / live_bound);
 
