@@ -158,15 +158,15 @@ void curve_colour(cairo_t* cr, std::size_t k, std::size_t count) {
     cairo_set_source_rgb(cr, 0.1 + 0.8 * shade, 0.2, 0.9 - 0.8 * shade); // blue to red
 }
 
-void draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
-                      const PeriodPlot& plot) {
+DataToDevice draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                              const PeriodPlot& plot) {
     Bounds bounds;
     for (const auto& c : plot.curves)
         for (std::size_t i = 0; i < c.points.size(); ++i) {
             const double e = i < c.errors.size() ? c.errors[i] : 0;
             bounds.add({c.points[i].x, c.points[i].y + e});
         }
-    AxesSpec spec = bounds.axes(0.08, true);
+    AxesSpec spec = bounds.axes(0.08, plot.y_from_zero);
     spec.x_label = plot.x_label, spec.y_label = plot.y_label, spec.title = plot.title;
     const DataToDevice map = draw_axes(cr, text, style, outer, spec);
     if (plot.curves.empty())
@@ -205,6 +205,7 @@ void draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect o
         cairo_fill(cr);
         text.draw(plot.curves[k].label, x - 0.6 * style.font_size, y, Anchor::MiddleRight);
     }
+    return map;
 }
 
 // A row of every state's marker and name across the top of the page.
@@ -243,6 +244,15 @@ void save_phase_figure(const std::string& path, const PhaseFigure& figure, Figur
             draw_period_plot(cr, text, style, {page.x, top + h, w, h}, figure.simulation_period);
             draw_period_plot(cr, text, style, {page.x + w, top + h, w, h}, figure.model_period);
         });
+}
+
+DataToDevice save_curve_plot(const std::string& path, const PeriodPlot& plot, FigureSize size) {
+    DataToDevice map;
+    plot::save_figure(path, size,
+                      [&](cairo_t* cr, TextPainter& text, const Style& style, Rect page) {
+                          map = draw_period_plot(cr, text, style, page, plot);
+                      });
+    return map;
 }
 
 } // namespace granclock

@@ -36,6 +36,7 @@ struct PeriodCurve {
 struct PeriodPlot {
     std::vector<PeriodCurve> curves;
     std::string x_label, y_label, title;
+    bool y_from_zero = true; // false: the y axis spans the data alone
 };
 
 struct PhaseFigure {
@@ -48,5 +49,10 @@ const std::vector<std::string>& state_names();
 
 void save_phase_figure(const std::string& path, const PhaseFigure& figure,
                        FigureSize size = {612, 540});
+
+// A PeriodPlot alone on a page: labelled curves of any (x, y) points, such as an error
+// against a cost (for a log axis pass log10 values with a label that says so). Returns
+// where data go, in the file's units (points of a PDF or SVG, pixels of a PNG).
+DataToDevice save_curve_plot(const std::string& path, const PeriodPlot& plot, FigureSize size = {});
 
 } // namespace granclock
