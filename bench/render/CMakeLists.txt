@@ -2,6 +2,6 @@
 # of the same frame for compare_povray.sh. --accuracy: anti-aliasing error against draw
 # time on a frame of the default scene.
 add_executable(render_bench render_bench.cpp povray_scene.cpp)
-target_link_libraries(render_bench PRIVATE granclock_render granclock_engine granclock_scene
-                                           granclock_files)
+target_link_libraries(render_bench PRIVATE granclock_render granclock_plot granclock_engine
+                                           granclock_scene granclock_files)
 granclock_warnings(render_bench)

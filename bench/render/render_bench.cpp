@@ -3,16 +3,17 @@
 // anti-aliased still. --still FILE writes that still, --pov FILE the same frame as a
 // POV-Ray scene (see compare_povray.sh).
 //
-// --accuracy FILE instead measures anti-aliasing: a real frame (the default scene
-// simulated to t = 200, its own camera and colours, 1280x720) drawn at 1, 2, 4, 8 and 16
+// --accuracy TABLE [--figure FIGURE] instead measures anti-aliasing: a real frame (the default
+// scene simulated to t = 200, its own camera and colours, 1280x720) drawn at 1, 2, 4, 8 and 16
 // samples, each against a reference of 16 samples at twice the width and height
 // averaged 2x2 (64 samples per pixel): PSNR, mean channel difference (everywhere and on
-// the outlines), largest difference, and the median draw time of 5. The markdown table goes to FILE
-// (docs/accuracy.md).
+// the outlines), largest difference, and the median draw time of 5. The markdown table
+// goes to TABLE, the mean differences against the draw time to FIGURE (docs/accuracy.md).
 #include "povray_scene.hpp"
 
 #include "granclock/atomic_file.hpp"
 #include "granclock/frame_check.hpp"
+#include "granclock/phase_plot.hpp"
 #include "granclock/png.hpp"
 #include "granclock/render.hpp"
 #include "granclock/render_scene.hpp"
@@ -170,7 +171,7 @@ const char* sampling_method(int samples) {
     }
 }
 
-int anti_aliasing_accuracy(const std::string& table_path) {
+int anti_aliasing_accuracy(const std::string& table_path, const std::string& figure_path) {
     const SimulatedFrame frame(200.0);
     render::RenderOptions o = frame.options;
     o.width = 1280;
@@ -202,6 +203,8 @@ int anti_aliasing_accuracy(const std::string& table_path) {
         "| samples | method | PSNR (dB) | mean \\|diff\\| | on outlines | max \\|diff\\| | draw ms "
         "(median of 5) | time / 1 sample |\n| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: "
         "|\n";
+    PeriodCurve outline_curve{"on the outlines", {}, {}, {}};
+    PeriodCurve all_curve{"all pixels", {}, {}, {}};
     for (std::size_t k = 0; k < sample_counts.size(); ++k) {
         const int samples = sample_counts[k];
         const Image& image = images[k + 1];
@@ -219,7 +222,16 @@ int anti_aliasing_accuracy(const std::string& table_path) {
                       samples, sampling_method(samples), c.psnr, mean, outline,
                       c.max_raw_difference, ms, seconds[k + 1] / seconds[1]);
         table += row;
+        outline_curve.points.push_back({std::log10(ms), std::log10(outline)});
+        all_curve.points.push_back({std::log10(ms), std::log10(mean)});
     }
+    PeriodPlot plot;
+    plot.curves = {outline_curve, all_curve};
+    plot.x_label = "log<sub>10</sub> draw time (ms)";
+    plot.y_label = "log<sub>10</sub> mean |difference| (of 255)";
+    plot.title = "1, 2, 4, 8, 16 samples against 64 (1280x720)";
+    plot.y_from_zero = false;
+    save_curve_plot(figure_path, plot);
     char note[256];
     std::snprintf(note, sizeof note,
                   "\nReference: 16 samples at %dx%d averaged 2x2 (64 per pixel), drawn in "
@@ -228,7 +240,7 @@ int anti_aliasing_accuracy(const std::string& table_path) {
     table += note;
     write_atomically(table_path,
                      [&](const std::string& partial) { std::ofstream(partial) << table; });
-    std::printf("wrote %s\n", table_path.c_str());
+    std::printf("wrote %s and %s\n", table_path.c_str(), figure_path.c_str());
     return 0;
 }
 
@@ -237,11 +249,15 @@ int anti_aliasing_accuracy(const std::string& table_path) {
 int main(int argc, char** argv) {
     const char* still_path = nullptr;
     const char* pov_path = nullptr;
+    const char* accuracy_table = nullptr;
+    const char* accuracy_figure = "anti-aliasing.png";
     for (int i = 1; i + 1 < argc; i += 2) {
         if (std::strcmp(argv[i], "--still") == 0) still_path = argv[i + 1];
         if (std::strcmp(argv[i], "--pov") == 0) pov_path = argv[i + 1];
-        if (std::strcmp(argv[i], "--accuracy") == 0) return anti_aliasing_accuracy(argv[i + 1]);
+        if (std::strcmp(argv[i], "--accuracy") == 0) accuracy_table = argv[i + 1];
+        if (std::strcmp(argv[i], "--figure") == 0) accuracy_figure = argv[i + 1];
     }
+    if (accuracy_table) return anti_aliasing_accuracy(accuracy_table, accuracy_figure);
     const auto cold = std::chrono::steady_clock::now();
     render::Renderer renderer;
     const Frame fig1 = gas(400, 42);

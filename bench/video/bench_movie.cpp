@@ -2,11 +2,12 @@
 // same movie costs the way users make one without granclock (PNG files, then the
 // ffmpeg program). Prints "name: value" lines.
 //
-// bench_movie --quality FILE [frames]: what each encoder setting costs and loses. The
+// bench_movie --quality TABLE FIGURE [frames]: what each encoder setting costs and loses. The
 // default scene is filmed live (as above) losslessly (FFV1); those frames are encoded
 // again by the program's MovieWriter for each codec, preset and CRF (the median wall
 // time of 5), decoded with libavcodec and compared with them: PSNR over all frames and
-// the worst frame's, encode fps, file size. The markdown table goes to FILE.
+// the worst frame's, encode fps (MovieWriter::write, colour conversion included, and
+// finish), file size. The markdown table goes to TABLE, PSNR against bit rate to FIGURE.
 //
 // Stages are timed alone on one thread: simulating one movie frame interval of the
 // default scene, rendering it (OSMesa), plotting and layout, colour conversion and
@@ -18,6 +19,7 @@
 #include "granclock/movie_frame.hpp"
 #include "granclock/movie_pipeline.hpp"
 #include "granclock/movie_reader.hpp"
+#include "granclock/phase_plot.hpp"
 #include "granclock/render.hpp"
 #include "granclock/render_scene.hpp"
 #include "granclock/samplers.hpp"
@@ -38,6 +40,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <string>
 #include <thread>
 #include <unistd.h>
@@ -312,7 +315,42 @@ QualityRow measure_encoding(const std::vector<Image>& frames, const Encoding& e,
     return row;
 }
 
-int encoder_quality(const std::string& table_path, int frame_count) {
+// PSNR against bit rate, one curve per codec and preset measured at several CRFs, its
+// label with the median encode fps.
+struct MeasuredEncoding {
+    Encoding encoding;
+    double kbits, psnr_db, fps;
+};
+
+void save_quality_figure(const std::string& path, const std::vector<MeasuredEncoding>& rows) {
+    std::map<std::string, std::vector<const MeasuredEncoding*>> groups;
+    for (const auto& r : rows)
+        if (std::isfinite(r.psnr_db))
+            groups[r.encoding.codec + " " + r.encoding.preset].push_back(&r);
+    PeriodPlot plot;
+    plot.x_label = "log<sub>10</sub> bit rate (kbit/s)";
+    plot.y_label = "PSNR (dB)";
+    plot.title = "encoders on the default scene's movie (1920x1080)";
+    plot.y_from_zero = false;
+    for (auto& [name, group] : groups) {
+        if (group.size() < 2) continue;
+        std::sort(group.begin(), group.end(), [](auto* a, auto* b) { return a->kbits < b->kbits; });
+        PeriodCurve curve;
+        std::vector<double> fps;
+        for (const MeasuredEncoding* r : group) {
+            curve.points.push_back({std::log10(r->kbits), r->psnr_db});
+            fps.push_back(r->fps);
+        }
+        char label[96];
+        std::snprintf(label, sizeof label, "%s, %.0f fps", name.c_str(), median(fps));
+        curve.label = label;
+        plot.curves.push_back(std::move(curve));
+    }
+    save_curve_plot(path, plot, {396, 288});
+}
+
+int encoder_quality(const std::string& table_path, const std::string& figure_path,
+                    int frame_count) {
     constexpr int kRepeats = 5;
     const DefaultScene scene;
     const auto folder =
@@ -331,10 +369,12 @@ int encoder_quality(const std::string& table_path, int frame_count) {
     std::string table = "| codec | preset | CRF | PSNR (dB) | worst frame (dB) | encode fps "
                         "(median of 5) | kbit/s at 30 fps | file (KiB) |\n"
                         "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    std::vector<MeasuredEncoding> measured;
     for (const Encoding& e : quality_cases()) {
         const QualityRow r = measure_encoding(frames, e, folder, kRepeats);
         const double fps = frames.size() / r.encode_seconds;
         const double kbits = 8e-3 * r.bytes / seconds_of_movie;
+        measured.push_back({e, kbits, r.psnr_db, fps});
         std::printf("%s_%s_crf%d: psnr %.2f dB, worst frame %.2f dB, %.2f fps, %ju bytes\n",
                     e.codec.c_str(), e.preset.c_str(), e.crf, r.psnr_db, r.worst_frame_db, fps,
                     r.bytes);
@@ -347,7 +387,8 @@ int encoder_quality(const std::string& table_path, int frame_count) {
     }
     write_atomically(table_path,
                      [&](const std::string& partial) { std::ofstream(partial) << table; });
-    std::printf("wrote %s\n", table_path.c_str());
+    save_quality_figure(figure_path, measured);
+    std::printf("wrote %s and %s\n", table_path.c_str(), figure_path.c_str());
     std::filesystem::remove_all(folder);
     return 0;
 }
@@ -355,8 +396,8 @@ int encoder_quality(const std::string& table_path, int frame_count) {
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc > 2 && std::strcmp(argv[1], "--quality") == 0)
-        return encoder_quality(argv[2], argc > 3 ? std::max(10, std::atoi(argv[3])) : 40);
+    if (argc > 3 && std::strcmp(argv[1], "--quality") == 0)
+        return encoder_quality(argv[2], argv[3], argc > 4 ? std::max(10, std::atoi(argv[4])) : 40);
     const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 90;
     Setup s;
     s.encoder.preset = "veryfast";
