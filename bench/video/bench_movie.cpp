@@ -40,7 +40,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <map>
 #include <string>
 #include <thread>
 #include <unistd.h>
@@ -323,15 +322,20 @@ struct MeasuredEncoding {
 };
 
 void save_quality_figure(const std::string& path, const std::vector<MeasuredEncoding>& rows) {
-    std::map<std::string, std::vector<const MeasuredEncoding*>> groups;
-    for (const auto& r : rows)
-        if (std::isfinite(r.psnr_db))
-            groups[r.encoding.codec + " " + r.encoding.preset].push_back(&r);
+    std::vector<std::pair<std::string, std::vector<const MeasuredEncoding*>>> groups;
+    for (const auto& r : rows) {
+        if (!std::isfinite(r.psnr_db)) continue;
+        const std::string name = r.encoding.codec + " " + r.encoding.preset;
+        auto group = std::ranges::find(groups, name, &decltype(groups)::value_type::first);
+        if (group == groups.end()) group = groups.insert(groups.end(), {name, {}});
+        group->second.push_back(&r);
+    }
     PeriodPlot plot;
     plot.x_label = "log<sub>10</sub> bit rate (kbit/s)";
     plot.y_label = "PSNR (dB)";
     plot.title = "encoders on the default scene's movie (1920x1080)";
     plot.y_from_zero = false;
+    plot.legend_below = true; // the curves rise to the right
     for (auto& [name, group] : groups) {
         if (group.size() < 2) continue;
         std::sort(group.begin(), group.end(), [](auto* a, auto* b) { return a->kbits < b->kbits; });

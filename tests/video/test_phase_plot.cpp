@@ -38,3 +38,24 @@ TEST_CASE("curve plot: each point is drawn where its values say, the y axis arou
     CHECK(int(rgba[1]) == 255);
     std::filesystem::remove_all(folder);
 }
+
+TEST_CASE("curve plot: the legend's marker top right, or bottom right when asked", "[plot]") {
+    const auto folder = testing::scratch_folder("curve-legend");
+    PeriodPlot plot;
+    plot.curves.push_back({"one curve", {{0, 0}, {1, 1}}, {}, {}});
+    const double font = 9.0 * 300.0 / 72.0; // 9 pt at 300 dpi, in pixels
+    auto blue_at = [&](const std::string& name, bool legend_below, bool top) {
+        plot.legend_below = legend_below;
+        const std::string path = (folder / name).string();
+        const DataToDevice map = save_curve_plot(path, plot);
+        const double x = map.area.x + map.area.width - 0.5 * font;
+        const double y = top ? map.area.y + font : map.area.y + map.area.height - font;
+        const std::uint8_t* rgba = read_png(path).pixel(int(x), int(y));
+        return rgba[2] > 150 && rgba[0] < 100;
+    };
+    CHECK(blue_at("top.png", false, true));
+    CHECK_FALSE(blue_at("top.png", false, false));
+    CHECK(blue_at("below.png", true, false));
+    CHECK_FALSE(blue_at("below.png", true, true));
+    std::filesystem::remove_all(folder);
+}

@@ -197,9 +197,13 @@ DataToDevice draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style
         }
     }
     cairo_restore(cr);
-    for (std::size_t k = 0; k < plot.curves.size(); ++k) { // legend, top right
-        curve_colour(cr, k, plot.curves.size());
-        const double y = map.area.y + (1.0 + 1.3 * static_cast<double>(k)) * style.font_size;
+    const std::size_t rows = plot.curves.size();
+    for (std::size_t k = 0; k < rows; ++k) { // legend, top right or bottom right
+        curve_colour(cr, k, rows);
+        const auto from_top = static_cast<double>(plot.legend_below ? rows - 1 - k : k);
+        const double offset = (1.0 + 1.3 * from_top) * style.font_size;
+        const double y =
+            plot.legend_below ? map.area.y + map.area.height - offset : map.area.y + offset;
         const double x = map.area.x + map.area.width - 0.5 * style.font_size;
         cairo_arc(cr, x, y, style.font_size * 0.25, 0, 2 * M_PI);
         cairo_fill(cr);

@@ -36,7 +36,8 @@ struct PeriodCurve {
 struct PeriodPlot {
     std::vector<PeriodCurve> curves;
     std::string x_label, y_label, title;
-    bool y_from_zero = true; // false: the y axis spans the data alone
+    bool y_from_zero = true;   // false: the y axis spans the data alone
+    bool legend_below = false; // the legend in the bottom right corner, not the top right
 };
 
 struct PhaseFigure {
