@@ -197,10 +197,6 @@ View shifted(View view, double dx, double dy, int width, int height) {
     return view;
 }
 
-} // namespace
-
-namespace {
-
 // downsample() into `out`, which keeps its storage when it already has the size.
 void average_blocks(const Image& image, int factor, Image& out) {
     if (factor < 1 || image.width % factor != 0 || image.height % factor != 0)
