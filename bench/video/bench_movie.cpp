@@ -2,18 +2,21 @@
 // same movie costs the way users make one without granclock (PNG files, then the
 // ffmpeg program). Prints "name: value" lines.
 //
-// bench_movie --quality TABLE FIGURE [frames]: what each encoder setting costs and loses. The
-// default scene is filmed live (as above) losslessly (FFV1); those frames are encoded
-// again by the program's MovieWriter for each codec, preset and CRF (the median wall
-// time of 5), decoded with libavcodec and compared with them: PSNR over all frames and
-// the worst frame's, encode fps (MovieWriter::write, colour conversion included, and
-// finish), file size. The markdown table goes to TABLE, PSNR against bit rate to FIGURE.
+// bench_movie --quality TABLE FIGURE [frames]: what each encoder setting costs and loses.
+// The default scene is filmed live (as above) losslessly (FFV1); those frames are
+// encoded again by the program's MovieWriter for each codec, preset and CRF (the median
+// wall time of 5), decoded with libavcodec and compared with them: PSNR and SSIM
+// (libavfilter, frame_ssim.hpp) over all frames and of the worst frame, encode fps
+// (MovieWriter::write, colour conversion included, and finish), file size. The markdown
+// table goes to TABLE, PSNR against bit rate to FIGURE.
 //
 // Stages are timed alone on one thread: simulating one movie frame interval of the
 // default scene, rendering it (OSMesa), plotting and layout, colour conversion and
 // encoding. The live movie of `granclock run --movie` is then timed end to end with the
 // program's own MovieRecorder fed by a Simulator; a synthetic 3D view (moving
 // rectangles) isolates the plotting and encoding part and drives the PNG + ffmpeg route.
+#include "frame_ssim.hpp"
+
 #include "granclock/atomic_file.hpp"
 #include "granclock/capture.hpp"
 #include "granclock/movie_frame.hpp"
@@ -275,6 +278,8 @@ struct QualityRow {
     std::uintmax_t bytes = 0;
     double psnr_db = 0;        // over every frame's RGB values
     double worst_frame_db = 0; // the lowest frame PSNR
+    double ssim = 0;           // the mean over the frames
+    double worst_ssim = 0;
 };
 
 QualityRow measure_encoding(const std::vector<Image>& frames, const Encoding& e,
@@ -301,12 +306,23 @@ QualityRow measure_encoding(const std::vector<Image>& frames, const Encoding& e,
     SquaredError total;
     row.worst_frame_db = INFINITY;
     std::size_t index = 0;
+    bench::SsimMeter ssim(settings.width, settings.height);
     const MovieInfo info = read_movie(path, [&](const Image& decoded) {
-        const SquaredError frame = squared_rgb_error(decoded, frames.at(index++));
+        const Image& original = frames.at(index++);
+        const SquaredError frame = squared_rgb_error(decoded, original);
         total.sum += frame.sum;
         total.count += frame.count;
         row.worst_frame_db = std::min(row.worst_frame_db, frame.psnr_db());
+        ssim.add(decoded, original);
     });
+    const std::vector<double> ssims = ssim.finish();
+    if (ssims.size() != frames.size())
+        throw std::runtime_error(path + ": " + std::to_string(ssims.size()) + " SSIM values for " +
+                                 std::to_string(frames.size()) + " frames");
+    row.ssim = 0;
+    for (double v : ssims)
+        row.ssim += v / double(ssims.size());
+    row.worst_ssim = *std::min_element(ssims.begin(), ssims.end());
     if (std::size_t(info.frames) != frames.size())
         throw std::runtime_error(path + ": " + std::to_string(info.frames) + " frames decoded, " +
                                  std::to_string(frames.size()) + " written");
@@ -370,23 +386,25 @@ int encoder_quality(const std::string& table_path, const std::string& figure_pat
                 frames.front().width, frames.front().height,
                 (frame_count - 1) * scene.movie.frame_interval);
     const double seconds_of_movie = frames.size() / lossless.fps;
-    std::string table = "| codec | preset | CRF | PSNR (dB) | worst frame (dB) | encode fps "
-                        "(median of 5) | kbit/s at 30 fps | file (KiB) |\n"
-                        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    std::string table = "| codec | preset | CRF | PSNR (dB) | worst frame (dB) | SSIM | worst SSIM "
+                        "| encode fps (median of 5) | kbit/s at 30 fps | file (KiB) |\n"
+                        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     std::vector<MeasuredEncoding> measured;
     for (const Encoding& e : quality_cases()) {
         const QualityRow r = measure_encoding(frames, e, folder, kRepeats);
         const double fps = frames.size() / r.encode_seconds;
         const double kbits = 8e-3 * r.bytes / seconds_of_movie;
         measured.push_back({e, kbits, r.psnr_db, fps});
-        std::printf("%s_%s_crf%d: psnr %.2f dB, worst frame %.2f dB, %.2f fps, %ju bytes\n",
-                    e.codec.c_str(), e.preset.c_str(), e.crf, r.psnr_db, r.worst_frame_db, fps,
-                    r.bytes);
+        std::printf("%s_%s_crf%d: psnr %.2f dB, worst frame %.2f dB, ssim %.5f (worst %.5f), "
+                    "%.2f fps, %ju bytes\n",
+                    e.codec.c_str(), e.preset.c_str(), e.crf, r.psnr_db, r.worst_frame_db, r.ssim,
+                    r.worst_ssim, fps, r.bytes);
         std::fflush(stdout);
         char line[256];
-        std::snprintf(line, sizeof line, "| %s | %s | %d | %.2f | %.2f | %.2f | %.0f | %.0f |\n",
-                      e.codec.c_str(), e.preset.c_str(), e.crf, r.psnr_db, r.worst_frame_db, fps,
-                      kbits, r.bytes / 1024.0);
+        std::snprintf(line, sizeof line,
+                      "| %s | %s | %d | %.2f | %.2f | %.5f | %.5f | %.2f | %.0f | %.0f |\n",
+                      e.codec.c_str(), e.preset.c_str(), e.crf, r.psnr_db, r.worst_frame_db, r.ssim,
+                      r.worst_ssim, fps, kbits, r.bytes / 1024.0);
         table += line;
     }
     write_atomically(table_path,
