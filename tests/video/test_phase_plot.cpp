@@ -50,7 +50,8 @@ TEST_CASE("curve plot: the legend's marker top right, or bottom right when asked
         const DataToDevice map = save_curve_plot(path, plot);
         const double x = map.area.x + map.area.width - 0.5 * font;
         const double y = top ? map.area.y + font : map.area.y + map.area.height - font;
-        const std::uint8_t* rgba = read_png(path).pixel(int(x), int(y));
+        const Image image = read_png(path);
+        const std::uint8_t* rgba = image.pixel(int(x), int(y));
         return rgba[2] > 150 && rgba[0] < 100;
     };
     CHECK(blue_at("top.png", false, true));
