@@ -41,9 +41,11 @@ TEST_CASE("granclock run writes a complete, readable run file", "[cli]") {
 
 namespace {
 
-// The scene of the resume test: long enough (a few seconds) to be killed on the way.
+// The scene of the resume tests: long enough (about a second) to be stopped on the way.
+constexpr double kLongDuration = 24000;
 const std::string kLongRun =
-    " --quiet --set output.duration=12000 --set output.checkpoint_interval=20";
+    " --quiet --set output.duration=" + std::to_string(static_cast<int>(kLongDuration)) +
+    " --set output.checkpoint_interval=20";
 
 // Starts `granclock run` in its own process and sends it `signal` once it has run for
 // `delay` after its file appeared; returns its exit status.
@@ -102,7 +104,7 @@ TEST_CASE("a killed run resumed from its file ends as the uninterrupted run", "[
         stopped = saved.time;
         INFO("killed at t = " << stopped);
         CHECK(stopped > 0);
-        CHECK(stopped < 12000);
+        CHECK(stopped < kLongDuration);
         CHECK(partial.counts().back().time >= stopped);
         // The checkpoint is the state at its time: the uninterrupted run's frame then.
         const RunReader reference(whole);

@@ -367,6 +367,7 @@ struct Simulator::Impl {
     // no such horizon is searched to the cell's exit, and again after each crossing.
     void offer_walls(const detail::Motion& m, double r, std::uint8_t flags, double cell_exit,
                      Candidate& best, std::uint8_t& searched) const {
+        if (flags == 0) return; // most crossings: nothing new in reach
         for (const FixedPartRow& part : kFixedParts) {
             if (!(flags & part.reach)) continue;
             const double complete = (this->*part.complete_by)(m, r);
