@@ -3,6 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <cstring>
+
 using namespace granclock;
 
 namespace {
@@ -109,4 +112,41 @@ TEST_CASE("a state saved at any boundary resumes bit for bit", "[reproducibility
         Simulator resumed(scene.system, scene.engine, state);
         CHECK(positions_at(resumed, 260) == expected);
     }
+}
+
+namespace {
+
+// FNV-1a over the bits of every position and velocity, and the event counts.
+std::uint64_t state_hash(const EngineState& state, const EventStats& stats) {
+    std::uint64_t hash = 14695981039346656037ull;
+    auto mix = [&](std::uint64_t word) {
+        for (int byte = 0; byte < 8; ++byte) {
+            hash ^= (word >> (8 * byte)) & 0xffu;
+            hash *= 1099511628211ull;
+        }
+    };
+    for (const std::vector<double>* values : {&state.position, &state.velocity})
+        for (const double v : *values) {
+            std::uint64_t bits;
+            std::memcpy(&bits, &v, sizeof bits);
+            mix(bits);
+        }
+    for (const std::uint64_t n : stats.count)
+        mix(n);
+    return hash;
+}
+
+} // namespace
+
+TEST_CASE("the default scene's trajectory matches its stored hash", "[reproducibility]") {
+    // A change of the engine's arithmetic or event order changes the trajectory at the
+    // level of round-off, and so this hash. When the change is meant (and every physics
+    // test still passes), store the new hash printed here, and say so in the commit.
+    SceneReader reader(default_scene_text(), "<embedded>", {});
+    const Scene scene = read_scene(reader);
+    Simulator sim(scene.system, scene.engine, scene.initial);
+    sim.advance_to(100); // a boundary of the rebase grid
+    const std::uint64_t hash = state_hash(sim.checkpoint(), sim.stats());
+    INFO("hash of the state at t = 100: 0x" << std::hex << hash);
+    CHECK(hash == 0xf62bdfeacfc1f741ull);
 }
