@@ -3,6 +3,8 @@
 // inside the box, through the divider only within the hole).
 #pragma once
 
+#include <catch2/catch.hpp>
+
 #include "granclock/simulator.hpp"
 
 #include <algorithm>
@@ -52,6 +54,13 @@ struct LawChecker {
     int inelastic = 0; // collisions with a coefficient below 1 (not made elastic by TC)
     double worst_momentum = 0, worst_normal = 0, worst_tangent = 0;
 };
+
+// Momentum kept, and the normal and tangential rules obeyed, to round-off.
+inline void check_laws_held(const LawChecker& k) {
+    CHECK(k.worst_momentum < 1e-12);
+    CHECK(k.worst_normal < 1e-11);
+    CHECK(k.worst_tangent < 1e-11);
+}
 
 inline double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

@@ -17,9 +17,7 @@ TEST_CASE("collisions conserve momentum and apply the restitution law", "[collis
     CHECK(checker.pairs > 1000);
     CHECK(checker.walls > 1000);
     CHECK(checker.floors > 1000);
-    CHECK(checker.worst_momentum < 1e-12);
-    CHECK(checker.worst_normal < 1e-11);
-    CHECK(checker.worst_tangent < 1e-11);
+    testing::check_laws_held(checker);
 }
 
 TEST_CASE("the TC model makes a collision elastic right after another", "[collisions]") {

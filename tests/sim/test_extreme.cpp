@@ -94,9 +94,7 @@ TEST_CASE("restitution 0.1 and 0.99 on the driven floor keep the laws and contai
         CHECK(sim.time() == 300);
         CHECK(laws.pairs > 1000);
         CHECK(laws.inelastic > 1000); // the coefficient itself, not only TC's elastic ones
-        CHECK(laws.worst_momentum < 1e-12);
-        CHECK(laws.worst_normal < 1e-11);
-        CHECK(laws.worst_tangent < 1e-11);
+        testing::check_laws_held(laws);
         CHECK(worst < kContainment);
     }
 }
@@ -320,9 +318,7 @@ TEST_CASE("a dense bed of thousands of spheres near random close packing keeps t
     CHECK(sim.time() > 0);
     CHECK(laws.pairs > 2 * n);
     CHECK(laws.inelastic > n);
-    CHECK(laws.worst_momentum < 1e-12);
-    CHECK(laws.worst_normal < 1e-11);
-    CHECK(laws.worst_tangent < 1e-11);
+    testing::check_laws_held(laws);
     CHECK(worst < kContainment);
 }
 
