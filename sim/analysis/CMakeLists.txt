@@ -1,4 +1,5 @@
-add_library(granclock_analysis src/populations.cpp src/period.cpp src/hole_flux.cpp)
+add_library(granclock_analysis src/populations.cpp src/period.cpp src/hole_flux.cpp
+                               src/batch_means.cpp)
 target_include_directories(granclock_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granclock_analysis PUBLIC granclock_engine)
 granclock_warnings(granclock_analysis)

@@ -6,3 +6,4 @@ granclock_add_test(test_engine
   LABELS unit)
 target_include_directories(test_engine PRIVATE ${PROJECT_SOURCE_DIR}/sim/engine/src)
 granclock_add_test(test_scene SOURCES test_scene.cpp test_nearest_word.cpp LIBS granclock_scene granclock_engine LABELS unit)
+granclock_add_test(test_batch_means SOURCES test_batch_means.cpp LIBS granclock_analysis LABELS unit)
