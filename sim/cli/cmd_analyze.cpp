@@ -11,17 +11,31 @@
 
 namespace granclock::cli {
 
+namespace {
+
+// "n_1l mean 0.50 +- 0.01 (0.12..0.88)"
+std::string mean_text(const char* name, const SpeciesSummary& sp) {
+    char text[120];
+    std::snprintf(text, sizeof text, "%s mean %.3f +- %.3f (%.2f..%.2f)", name, sp.mean,
+                  sp.mean_error, sp.low, sp.high);
+    return text;
+}
+
+} // namespace
+
 std::string describe(const PopulationSummary& s) {
-    char line[320];
     const SpeciesSummary &small = s.species[kSmall], &large = s.species[kLarge];
-    std::snprintf(line, sizeof line,
-                  "state %s over t in [%.0f, %.0f]: n_1l mean %.2f (%.2f..%.2f), n_2l mean "
-                  "%.2f (%.2f..%.2f)",
-                  s.state.c_str(), s.from, s.to, small.mean, small.low, small.high, large.mean,
-                  large.low, large.high);
-    std::string text = line;
+    char line[320];
+    std::snprintf(line, sizeof line, "state %s over t in [%.0f, %.0f]: ", s.state.c_str(), s.from,
+                  s.to);
+    std::string text = line + mean_text("n_1l", small) + ", " + mean_text("n_2l", large);
+    // Both species' series share the batches when the period sets them.
+    std::snprintf(line, sizeof line, " (batch means: batches of %.0f, %d and %.0f, %d)",
+                  small.batch_time, small.batches, large.batch_time, large.batches);
+    text += line;
     if (s.period > 0) {
-        std::snprintf(line, sizeof line, "; period %.0f +- %.0f", s.period, s.period_error);
+        std::snprintf(line, sizeof line, "; period %.0f +- %.0f over %d oscillations", s.period,
+                      s.period_error, s.oscillations);
         text += line;
     }
     if (!s.reason.empty()) text += "; " + s.reason;
@@ -41,9 +55,16 @@ nlohmann::json to_json(const PopulationSummary& s) {
         {"orbit", {{"branch", s.orbit.branch}, {"branch_share", s.orbit.branch_share}}}};
     for (int i = 0; i < 2; ++i) {
         const SpeciesSummary& sp = s.species[i];
-        out[i == kSmall ? "small" : "large"] = {
-            {"mean_left", sp.mean}, {"min_left", sp.min},   {"max_left", sp.max},
-            {"low_left", sp.low},   {"high_left", sp.high}, {"crossings", sp.crossings}};
+        out[i == kSmall ? "small" : "large"] = {{"mean_left", sp.mean},
+                                                {"mean_left_error", sp.mean_error},
+                                                {"batch_time", sp.batch_time},
+                                                {"batches", sp.batches},
+                                                {"correlation_time", sp.correlation_time},
+                                                {"min_left", sp.min},
+                                                {"max_left", sp.max},
+                                                {"low_left", sp.low},
+                                                {"high_left", sp.high},
+                                                {"crossings", sp.crossings}};
     }
     return out;
 }

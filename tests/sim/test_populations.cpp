@@ -133,3 +133,38 @@ TEST_CASE("a run in which no sphere reaches the hole is 'no exchange', not HOM",
     frozen[100].left[kSmall] = 189, frozen[100].right[kSmall] = 191;
     CHECK(summarize_populations(frozen).state == "HOM");
 }
+
+TEST_CASE("the means' errors match the spread of the means over independent oscillating runs",
+          "[populations]") {
+    // An oscillation whose phase diffuses (as a real clock's does), sampled binomially:
+    // the spread of n_{1,l}'s mean over 24 runs against the errors batch means give each.
+    const double period = 4000;
+    std::vector<double> means, errors;
+    for (int run = 0; run < 24; ++run) {
+        std::mt19937_64 rng(50 + run);
+        std::normal_distribution<double> kick(0, 0.05);
+        double phase = 0, last = 0;
+        const auto s = summarize_populations(series(
+            [&](double t) {
+                phase += 2 * std::numbers::pi * (t - last) / period + kick(rng);
+                last = t;
+                const double f = 0.5 + 0.4 * std::sin(phase);
+                return std::array<double, 2>{f, 1 - f};
+            },
+            100000));
+        REQUIRE(s.species[kSmall].batches >= 10);
+        CHECK(s.species[kSmall].batch_time >= s.period);
+        means.push_back(s.species[kSmall].mean);
+        errors.push_back(s.species[kSmall].mean_error);
+    }
+    double mean = 0, spread = 0, rms_error = 0;
+    for (std::size_t i = 0; i < means.size(); ++i) {
+        mean += means[i] / 24;
+        rms_error += errors[i] * errors[i] / 24;
+    }
+    for (const double m : means)
+        spread += (m - mean) * (m - mean) / 23;
+    INFO("spread " << std::sqrt(spread) << ", rms error " << std::sqrt(rms_error));
+    // With 24 runs the spread itself is known to about 15%.
+    CHECK(std::sqrt(spread / rms_error) == Approx(1).margin(0.4));
+}

@@ -1,5 +1,7 @@
 #include "granclock/populations.hpp"
 
+#include "granclock/batch_means.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -113,6 +115,21 @@ void set_period(PopulationSummary& s, const std::vector<double>& upward) {
     s.period_error = std::sqrt(sum / (s.oscillations - 1) / s.oscillations);
 }
 
+// The means' errors by batch means over batches of whole periods at least, once the
+// period is known (an oscillation's swings would otherwise set the batch averages).
+void set_mean_errors(PopulationSummary& s, const std::array<std::vector<double>, 2>& n,
+                     double spacing) {
+    const auto period_samples = static_cast<std::size_t>(std::ceil(s.period / spacing));
+    for (int i = 0; i < 2; ++i) {
+        const MeanEstimate estimate = estimate_mean(n[i], period_samples);
+        SpeciesSummary& out = s.species[i];
+        out.mean_error = estimate.error;
+        out.batch_time = static_cast<double>(estimate.batch_length) * spacing;
+        out.batches = static_cast<int>(estimate.batches);
+        out.correlation_time = estimate.autocorrelation_time * spacing;
+    }
+}
+
 } // namespace
 
 PopulationSummary summarize_populations(const std::vector<Counts>& series,
@@ -162,6 +179,8 @@ PopulationSummary summarize_populations(const std::vector<Counts>& series,
     }
     set_period(summary, upward);
     classify(summary, rules);
+    if (t.size() >= 2)
+        set_mean_errors(summary, n, (t.back() - t.front()) / static_cast<double>(t.size() - 1));
     return summary;
 }
 

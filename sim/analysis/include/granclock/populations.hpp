@@ -13,8 +13,12 @@
 namespace granclock {
 
 struct SpeciesSummary {
-    double mean = 0.5; // of n_{i,l}
-    double min = 0.5;  // of the raw n_{i,l} over the window
+    double mean = 0.5;           // of n_{i,l}
+    double mean_error = 0;       // its standard error by batch means (granclock/batch_means.hpp)
+    double batch_time = 0;       // the batch length chosen, in sqrt(r1/g)
+    int batches = 0;             // whole batches in the window (error 0 with fewer than 2)
+    double correlation_time = 0; // integrated autocorrelation time of n_{i,l}, sqrt(r1/g)
+    double min = 0.5;            // of the raw n_{i,l} over the window
     double max = 0.5;
     double low = 0.5;  // 5th percentile of the smoothed n_{i,l}
     double high = 0.5; // 95th percentile
