@@ -1,0 +1,27 @@
+// Error against cost: a few series of points on log-log axes, each joined by a line and
+// marked, with a legend and optional horizontal reference lines (e.g. a 5% error).
+#pragma once
+
+#include "granclock/plot.hpp"
+
+#include <string>
+#include <vector>
+
+namespace granclock {
+
+struct LogLogSeries {
+    std::string label;         // Pango markup, in the legend
+    std::vector<Point> points; // x, y > 0; others are left out
+    bool dashed = false;       // e.g. estimated errors dashed beside measured spreads
+};
+
+struct LogLogPlot {
+    std::vector<LogLogSeries> series; // marked in turn: disc, square, triangle, diamond
+    std::vector<double> references;   // y values drawn as thin gray lines
+    std::string x_label, y_label, title;
+};
+
+// As the other figure files: PDF, SVG or PNG by the extension.
+void save_loglog_plot(const std::string& path, const LogLogPlot& plot, FigureSize size = {});
+
+} // namespace granclock

@@ -1,0 +1,133 @@
+#include "granclock/loglog_plot.hpp"
+
+#include "drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace granclock {
+namespace {
+
+using plot::Style;
+
+void mark(cairo_t* cr, const Style& style, Point p, std::size_t kind) {
+    const double size = style.font_size * 0.3;
+    cairo_new_path(cr);
+    switch (kind % 4) {
+    case 0:
+        cairo_arc(cr, p.x, p.y, size, 0, 2 * M_PI);
+        cairo_fill(cr);
+        return;
+    case 1:
+        cairo_rectangle(cr, p.x - size, p.y - size, 2 * size, 2 * size);
+        break;
+    case 2:
+        cairo_move_to(cr, p.x, p.y - 1.2 * size);
+        cairo_line_to(cr, p.x + 1.1 * size, p.y + 0.8 * size);
+        cairo_line_to(cr, p.x - 1.1 * size, p.y + 0.8 * size);
+        cairo_close_path(cr);
+        break;
+    default:
+        cairo_move_to(cr, p.x, p.y - 1.3 * size);
+        cairo_line_to(cr, p.x + size, p.y);
+        cairo_line_to(cr, p.x, p.y + 1.3 * size);
+        cairo_line_to(cr, p.x - size, p.y);
+        cairo_close_path(cr);
+    }
+    cairo_set_line_width(cr, style.line_width);
+    cairo_stroke(cr);
+}
+
+bool drawable(const Point& p) {
+    return p.x > 0 && p.y > 0 && std::isfinite(p.x * p.y);
+}
+
+// The decades the points and references span, rounded out to whole decades.
+plot::AxesSpec log_axes(const LogLogPlot& plot) {
+    plot::AxesSpec spec;
+    double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+    for (const LogLogSeries& s : plot.series)
+        for (const Point& p : s.points)
+            if (drawable(p)) {
+                x_lo = std::min(x_lo, std::log10(p.x));
+                x_hi = std::max(x_hi, std::log10(p.x));
+                y_lo = std::min(y_lo, std::log10(p.y));
+                y_hi = std::max(y_hi, std::log10(p.y));
+            }
+    for (const double r : plot.references)
+        if (r > 0) {
+            y_lo = std::min(y_lo, std::log10(r));
+            y_hi = std::max(y_hi, std::log10(r));
+        }
+    if (x_lo > x_hi) x_lo = 0, x_hi = 1;
+    if (y_lo > y_hi) y_lo = 0, y_hi = 1;
+    spec.x_min = std::floor(x_lo - 0.1);
+    spec.x_max = std::ceil(x_hi + 0.1);
+    spec.y_min = std::floor(y_lo - 0.1);
+    spec.y_max = std::ceil(y_hi + 0.1);
+    spec.x_label = "log<sub>10</sub> " + plot.x_label;
+    spec.y_label = "log<sub>10</sub> " + plot.y_label;
+    spec.title = plot.title;
+    return spec;
+}
+
+void draw_series(cairo_t* cr, const Style& style, const DataToDevice& map, const LogLogSeries& s,
+                 std::size_t kind) {
+    Polyline line;
+    for (const Point& p : s.points)
+        if (drawable(p)) line.push_back({std::log10(p.x), std::log10(p.y)});
+    cairo_set_line_width(cr, style.line_width);
+    const double dashes[] = {style.line_width * 4, style.line_width * 3};
+    cairo_set_dash(cr, dashes, s.dashed ? 2 : 0, 0);
+    plot::stroke_polyline(cr, map, line);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    for (const Point& p : line)
+        mark(cr, style, map(p.x, p.y), kind);
+}
+
+void draw_loglog(cairo_t* cr, plot::TextPainter& text, const Style& style, Rect outer,
+                 const LogLogPlot& plot) {
+    const plot::AxesSpec spec = log_axes(plot);
+    const DataToDevice map = plot::draw_axes(cr, text, style, outer, spec);
+    cairo_save(cr);
+    plot::clip_to(cr, map.area);
+    plot::set_gray(cr, 0.6);
+    cairo_set_line_width(cr, style.line_width * 0.6);
+    for (const double r : plot.references) {
+        if (r <= 0) continue;
+        const Point a = map(spec.x_min, std::log10(r)), b = map(spec.x_max, std::log10(r));
+        cairo_move_to(cr, a.x, a.y);
+        cairo_line_to(cr, b.x, b.y);
+        cairo_stroke(cr);
+    }
+    plot::set_gray(cr, 0);
+    for (std::size_t i = 0; i < plot.series.size(); ++i)
+        draw_series(cr, style, map, plot.series[i], i);
+    cairo_restore(cr);
+    // The legend, top right: one row per series with its line style and mark.
+    const double pad = style.font_size * 0.6, row = text.size("0").y;
+    const double right = map.area.x + map.area.width - pad;
+    for (std::size_t i = 0; i < plot.series.size(); ++i) {
+        const double y = map.area.y + pad + row * (static_cast<double>(i) + 0.5);
+        const LogLogSeries& s = plot.series[i];
+        const double dashes[] = {style.line_width * 4, style.line_width * 3};
+        cairo_set_dash(cr, dashes, s.dashed ? 2 : 0, 0);
+        cairo_move_to(cr, right - pad * 4, y);
+        cairo_line_to(cr, right, y);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        mark(cr, style, {right - pad * 2, y}, i);
+        text.draw(s.label, right - pad * 4.5, y, plot::Anchor::MiddleRight);
+    }
+}
+
+} // namespace
+
+void save_loglog_plot(const std::string& path, const LogLogPlot& plot, FigureSize size) {
+    plot::save_figure(path, size,
+                      [&](cairo_t* cr, plot::TextPainter& text, const Style& style, Rect area) {
+                          draw_loglog(cr, text, style, area, plot);
+                      });
+}
+
+} // namespace granclock
