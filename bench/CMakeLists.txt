@@ -4,4 +4,5 @@ add_subdirectory(flux)
 if(GRANCLOCK_WITH_RENDER)
   add_subdirectory(render)
   add_subdirectory(video)
+  add_subdirectory(accuracy) # its figures need Cairo, its control still needs GL
 endif()
