@@ -52,8 +52,8 @@ const AcrossSeeds& large_left(const ConvergenceRow& r) {
 }
 
 LogLogSeries series_of(const std::vector<ConvergenceRow>& rows, const std::string& label,
-                       bool by_wall, bool estimated, Quantity quantity) {
-    LogLogSeries s{label + (estimated ? ", estimated" : ", spread"), {}, estimated};
+                       bool by_wall, bool estimated, Quantity quantity, int mark) {
+    LogLogSeries s{label + (estimated ? ", estimated" : ", spread"), {}, estimated, mark};
     for (const ConvergenceRow& r : rows) {
         const AcrossSeeds& a = quantity(r);
         s.points.push_back(
@@ -72,9 +72,12 @@ void convergence_figure(const std::vector<ConvergenceRow>& rows, bool by_wall,
     const std::pair<const char*, Quantity> quantities[] = {{"period", period},
                                                            {"<i>n</i><sub>1l</sub>", small_left},
                                                            {"<i>n</i><sub>2l</sub>", large_left}};
-    for (const auto& [label, quantity] : quantities)
+    int mark = 0;
+    for (const auto& [label, quantity] : quantities) {
         for (const bool estimated : {false, true})
-            plot.series.push_back(series_of(rows, label, by_wall, estimated, quantity));
+            plot.series.push_back(series_of(rows, label, by_wall, estimated, quantity, mark));
+        ++mark;
+    }
     save_loglog_plot(path, plot);
     std::printf("wrote %s\n", path.c_str());
 }
@@ -101,8 +104,8 @@ std::string convergence_section(const Options& o, const Scene& scene) {
                     static_cast<unsigned long long>(runs.back().back().events));
     }
     const auto rows = combine(runs);
-    convergence_figure(rows, false, o.figures + "/accuracy-convergence.svg");
-    convergence_figure(rows, true, o.figures + "/accuracy-convergence-wall.svg");
+    convergence_figure(rows, false, o.figures + "/accuracy-convergence.png");
+    convergence_figure(rows, true, o.figures + "/accuracy-convergence-wall.png");
     std::string text = "## Convergence (" + std::to_string(o.seeds) + " seeds)\n\n" +
                        markdown_table(rows, o.seeds) + "\n" + headline(rows);
     std::printf("%s", headline(rows).c_str());
@@ -114,7 +117,7 @@ void drift_figure(const std::vector<DriftPoint>& points, const std::string& path
     plot.x_label = "events";
     plot.y_label = "|<i>E</i> − <i>E</i><sub>0</sub>| / <i>E</i><sub>0</sub>";
     plot.title = "elastic run (e = 1), fixed floor";
-    LogLogSeries drift{"energy drift", {}, false};
+    LogLogSeries drift{"energy drift", {}, false, 0};
     for (const DriftPoint& p : points)
         drift.points.push_back({p.events, p.drift});
     plot.series = {drift};
@@ -128,7 +131,7 @@ std::string numerics_section(const Options& o, const Scene& scene) {
     std::vector<DriftPoint> drift;
     std::string text = "## Energy drift of an elastic run (e = 1, fixed floor)\n\n" +
                        energy_drift(scene, o.drift_events, drift);
-    drift_figure(drift, o.figures + "/accuracy-energy-drift.svg");
+    drift_figure(drift, o.figures + "/accuracy-energy-drift.png");
     text += "\n## engine.rebase_interval (the same elastic run)\n\n" +
             rebase_effect(scene, o.drift_events / 10);
     text += "\n## Contact residuals\n\n" + contact_residuals(scene, 1e6);

@@ -10,7 +10,7 @@ namespace {
 
 using plot::Style;
 
-void mark(cairo_t* cr, const Style& style, Point p, std::size_t kind) {
+void mark(cairo_t* cr, const Style& style, Point p, int kind) {
     const double size = style.font_size * 0.3;
     cairo_new_path(cr);
     switch (kind % 4) {
@@ -71,8 +71,7 @@ plot::AxesSpec log_axes(const LogLogPlot& plot) {
     return spec;
 }
 
-void draw_series(cairo_t* cr, const Style& style, const DataToDevice& map, const LogLogSeries& s,
-                 std::size_t kind) {
+void draw_series(cairo_t* cr, const Style& style, const DataToDevice& map, const LogLogSeries& s) {
     Polyline line;
     for (const Point& p : s.points)
         if (drawable(p)) line.push_back({std::log10(p.x), std::log10(p.y)});
@@ -82,7 +81,7 @@ void draw_series(cairo_t* cr, const Style& style, const DataToDevice& map, const
     plot::stroke_polyline(cr, map, line);
     cairo_set_dash(cr, nullptr, 0, 0);
     for (const Point& p : line)
-        mark(cr, style, map(p.x, p.y), kind);
+        mark(cr, style, map(p.x, p.y), s.mark);
 }
 
 void draw_loglog(cairo_t* cr, plot::TextPainter& text, const Style& style, Rect outer,
@@ -101,8 +100,8 @@ void draw_loglog(cairo_t* cr, plot::TextPainter& text, const Style& style, Rect 
         cairo_stroke(cr);
     }
     plot::set_gray(cr, 0);
-    for (std::size_t i = 0; i < plot.series.size(); ++i)
-        draw_series(cr, style, map, plot.series[i], i);
+    for (const LogLogSeries& s : plot.series)
+        draw_series(cr, style, map, s);
     cairo_restore(cr);
     // The legend, top right: one row per series with its line style and mark.
     const double pad = style.font_size * 0.6, row = text.size("0").y;
@@ -116,7 +115,7 @@ void draw_loglog(cairo_t* cr, plot::TextPainter& text, const Style& style, Rect 
         cairo_line_to(cr, right, y);
         cairo_stroke(cr);
         cairo_set_dash(cr, nullptr, 0, 0);
-        mark(cr, style, {right - pad * 2, y}, i);
+        mark(cr, style, {right - pad * 2, y}, s.mark);
         text.draw(s.label, right - pad * 4.5, y, plot::Anchor::MiddleRight);
     }
 }

@@ -13,11 +13,12 @@ struct LogLogSeries {
     std::string label;         // Pango markup, in the legend
     std::vector<Point> points; // x, y > 0; others are left out
     bool dashed = false;       // e.g. estimated errors dashed beside measured spreads
+    int mark = 0;              // 0 disc, 1 square, 2 triangle, 3 diamond
 };
 
 struct LogLogPlot {
-    std::vector<LogLogSeries> series; // marked in turn: disc, square, triangle, diamond
-    std::vector<double> references;   // y values drawn as thin gray lines
+    std::vector<LogLogSeries> series;
+    std::vector<double> references; // y values drawn as thin gray lines
     std::string x_label, y_label, title;
 };
 
