@@ -16,10 +16,27 @@ using nlohmann::json;
 
 namespace {
 
+// The CI scene, long enough for several batches (its own 200 time units hold one
+// correlation time of the populations), started from even compartments.
+const std::string& long_run() {
+    static const std::string path = [] {
+        const std::string out = in_scratch("ci-10000.h5");
+        const Result r = run_granclock(
+            "run '" + ci_scene() +
+            "' --set output.duration=10000 --set output.frame_interval=0 --set "
+            "initial.small_left_fraction=0.5 --set initial.large_left_fraction=0.5 --out '" +
+            out + "'");
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        return out;
+    }();
+    return path;
+}
+
 // n_{i,l} of the samples within [from, to].
 std::vector<double> left_fractions(int species, double from, double to) {
     std::vector<double> n;
-    for (const Counts& c : RunReader(ci_run()).counts())
+    for (const Counts& c : RunReader(long_run()).counts())
         if (c.time >= from && c.time <= to)
             n.push_back(static_cast<double>(c.left[species]) /
                         (c.left[species] + c.right[species]));
@@ -45,7 +62,7 @@ double batch_error(const std::vector<double>& x, std::size_t length) {
 } // namespace
 
 TEST_CASE("granclock analyze gives each mean population with its batch-means error", "[cli]") {
-    const Result r = run_granclock("analyze --json '" + ci_run() + "'");
+    const Result r = run_granclock("analyze --json '" + long_run() + "'");
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     const json report = json::parse(r.out);
@@ -58,7 +75,7 @@ TEST_CASE("granclock analyze gives each mean population with its batch-means err
         const double spacing = (to - from) / static_cast<double>(n.size() - 1);
         const auto length =
             static_cast<std::size_t>(std::lround(s.at("batch_time").get<double>() / spacing));
-        REQUIRE(batches >= 2);
+        REQUIRE(batches >= 5);
         CHECK(static_cast<std::size_t>(batches) == n.size() / length);
         // Batches outlast the correlations: 10 correlation times at least.
         CHECK(s.at("batch_time").get<double>() >=
@@ -66,6 +83,6 @@ TEST_CASE("granclock analyze gives each mean population with its batch-means err
         CHECK(s.at("mean_left_error").get<double>() == Approx(batch_error(n, length)));
     }
     CHECK(report.contains("period_error"));
-    const Result text = run_granclock("analyze '" + ci_run() + "'");
+    const Result text = run_granclock("analyze '" + long_run() + "'");
     CHECK_THAT(text.out, Contains("n_1l mean") && Contains(" +- ") && Contains("batch means"));
 }

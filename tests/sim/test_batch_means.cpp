@@ -78,7 +78,7 @@ TEST_CASE("batches too short for the correlation underestimate the error", "[bat
           Approx(std::sqrt(2 * ar1_tau(0.9))).epsilon(0.2));
 }
 
-TEST_CASE("the batch length is at least the one asked for; too few batches give no error",
+TEST_CASE("the batch length is at least the one asked for, and too few batches give no error",
           "[batch_means]") {
     const auto x = ar1(0.5, 1000, 4);
     const MeanEstimate m = estimate_mean(x, 300);
