@@ -20,6 +20,14 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
+// "1.234 (1.200..1.300)": the median and the range of the repeats.
+std::string summary(const std::vector<double>& v) {
+    const auto [low, high] = std::minmax_element(v.begin(), v.end());
+    char text[96];
+    std::snprintf(text, sizeof text, "%.3f (%.3f..%.3f)", median(v), *low, *high);
+    return text;
+}
+
 // Threads of this process that Mesa's llvmpipe starts with its first GL context (one
 // per core, named "llvmpipe-K"); none while no context was ever made.
 int gl_threads() {
@@ -94,10 +102,11 @@ std::string counts_only_cost(const std::string& scene_path, double duration, int
         threads_after_run = std::max(threads_after_run, gl_threads());
     }
     const RunReader file(run_file);
-    std::string out = "| | wall s, median of " + std::to_string(repeats) + " |\n|---|---|\n";
-    out += line("| bare engine (Simulator::advance_to) | %.3f |\n", median(bare));
-    out += line("| counts-only run (run file, counts, passages, checkpoint) | %.3f |\n",
-                median(counts_only));
+    std::string out =
+        "| | wall s, median (range) of " + std::to_string(repeats) + " |\n|---|---|\n";
+    out += "| bare engine (Simulator::advance_to) | " + summary(bare) + " |\n";
+    out += "| counts-only run (run file, counts, passages, checkpoint) | " + summary(counts_only) +
+           " |\n";
     out += line("| ratio counts-only / bare | %.3f |\n\n", median(counts_only) / median(bare));
     out += line("- picture samplers made: %.0f; llvmpipe (GL) threads after the runs: %.0f",
                 static_cast<double>(samplers), threads_after_run);
