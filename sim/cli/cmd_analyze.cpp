@@ -103,8 +103,11 @@ void register_analyze(CLI::App& app, Command& chosen) {
             const PopulationSummary summary = summarize_populations(counts, flags->rules);
             // Files of format 1.0 hold no passages through the hole.
             std::optional<HoleFlux> flux;
-            if (run.has_crossings())
-                flux = measure_hole_flux(counts.front(), run.crossings(), summary.from, summary.to);
+            if (run.has_crossings()) {
+                const auto crossings = run.crossings();
+                flux = measure_hole_flux(counts.front(), crossings, summary.from, summary.to);
+                set_rate_errors(*flux, crossings, summary.species[kSmall].batch_time);
+            }
             if (flags->json) {
                 nlohmann::json report = to_json(summary);
                 if (flux) report["hole_flux"] = to_json(*flux);

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -128,4 +129,35 @@ TEST_CASE("the fit finds the constant between measured and modelled rates, if th
     const FluxScale mismatch =
         fit_flux_scale(bin_outflow(kStart, passages, 0, 4e5, {20, 2}, other_shape), 100);
     CHECK(mismatch.deviance_per_dof > 5);
+}
+
+TEST_CASE("the rates' batch-means errors are the Poisson ones for independent passages",
+          "[hole-flux]") {
+    // Small spheres leave the left at 2 per unit time, the right at 0.5, as Poisson
+    // processes: the error of a rate measured over T is sqrt(rate / T).
+    const double duration = 20000;
+    std::mt19937_64 rng(7);
+    std::vector<HoleCrossing> passages;
+    for (const auto& [side, rate] : {std::pair{kLeftSide, 2.0}, std::pair{kRightSide, 0.5}}) {
+        std::exponential_distribution<double> wait(rate);
+        for (double t = wait(rng); t < duration; t += wait(rng))
+            passages.push_back({t, static_cast<std::uint8_t>(kSmall), side});
+    }
+    std::sort(passages.begin(), passages.end(),
+              [](const HoleCrossing& a, const HoleCrossing& b) { return a.time < b.time; });
+    HoleFlux flux;
+    flux.to = duration;
+    set_rate_errors(flux, passages, 200); // 100 batches: the error known to about 7%
+    CHECK(flux.batch_time == 200);
+    CHECK(flux.outflow[kSmall][kLeftSide].rate_error ==
+          Approx(std::sqrt(2.0 / duration)).epsilon(0.25));
+    CHECK(flux.outflow[kSmall][kRightSide].rate_error ==
+          Approx(std::sqrt(0.5 / duration)).epsilon(0.25));
+    CHECK(flux.outflow[kLarge][kLeftSide].rate_error == 0); // no large passages
+
+    HoleFlux short_window;
+    short_window.to = 300;
+    set_rate_errors(short_window, passages, 200); // one batch: no error
+    CHECK(short_window.batch_time == 0);
+    CHECK(short_window.outflow[kSmall][kLeftSide].rate_error == 0);
 }

@@ -1,5 +1,6 @@
 #include "granclock/hole_flux.hpp"
 
+#include "granclock/batch_means.hpp"
 #include "granclock/errors.hpp"
 
 #include <algorithm>
@@ -67,6 +68,26 @@ HoleFlux measure_hole_flux(const Counts& start, const std::vector<HoleCrossing>&
             out.mean_population /= span;
         }
     return flux;
+}
+
+void set_rate_errors(HoleFlux& flux, const std::vector<HoleCrossing>& crossings,
+                     double batch_time) {
+    if (!(batch_time > 0)) return;
+    const auto batches = static_cast<std::size_t>((flux.to - flux.from) / batch_time);
+    if (batches < 2) return;
+    std::array<std::array<std::vector<double>, 2>, 2> rates; // per batch, [species][side]
+    for (auto& sides : rates)
+        for (auto& r : sides)
+            r.assign(batches, 0.0);
+    for (const HoleCrossing& c : crossings) {
+        if (c.time < flux.from) continue;
+        const auto k = static_cast<std::size_t>((c.time - flux.from) / batch_time);
+        if (k < batches) rates[c.species][c.from][k] += 1 / batch_time;
+    }
+    flux.batch_time = batch_time;
+    for (int species = 0; species < 2; ++species)
+        for (int side = 0; side < 2; ++side)
+            flux.outflow[species][side].rate_error = batch_means(rates[species][side], 1).error;
 }
 
 std::vector<FluxBin> bin_outflow(const Counts& start, const std::vector<HoleCrossing>& crossings,

@@ -17,6 +17,7 @@ namespace granclock {
 struct Outflow {
     std::uint64_t crossings = 0;
     double rate = 0;            // passages per unit time
+    double rate_error = 0;      // its standard error (set_rate_errors); 0: not estimated
     double mean_population = 0; // time-averaged N_{i sigma}
     double per_sphere() const { return mean_population > 0 ? rate / mean_population : 0; }
 };
@@ -24,6 +25,7 @@ struct Outflow {
 struct HoleFlux {
     double from = 0, to = 0;
     std::array<std::array<Outflow, 2>, 2> outflow{}; // [species][kLeftSide or kRightSide]
+    double batch_time = 0;                           // of the rates' errors; 0: none estimated
 };
 
 // The mean outflows over [from, to]. `start` holds the populations at start.time, before
@@ -31,6 +33,12 @@ struct HoleFlux {
 // compartment that holds none.
 HoleFlux measure_hole_flux(const Counts& start, const std::vector<HoleCrossing>& crossings,
                            double from, double to);
+
+// The rates' standard errors by batch means (granclock/batch_means.hpp): the passages
+// of each species out of each side counted in batches of `batch_time` over [from, to].
+// Passages come in bursts as the populations swing, so the batches should be as long as
+// the populations' own (at least a period); none with fewer than 2 batches.
+void set_rate_errors(HoleFlux& flux, const std::vector<HoleCrossing>& crossings, double batch_time);
 
 // A model of the rate F_i(N_1, N_2) at which species i leaves a compartment.
 using OutflowModel = std::function<double(int species, double n_small, double n_large)>;
