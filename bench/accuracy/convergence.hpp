@@ -6,6 +6,8 @@
 #include "granclock/populations.hpp"
 #include "granclock/scene.hpp"
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>

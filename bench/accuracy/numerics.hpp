@@ -5,11 +5,12 @@
 #include "granclock/scene.hpp"
 
 #include <string>
+#include <vector>
 
 namespace granclock::accuracy {
 
-// Each returns a markdown table (and says on stdout what it does while it runs).
-// The elastic drift table also fills `figure_points` rows: events, wall, drift.
+// Each returns a markdown table. energy_drift also gives its rows as `points`, for the
+// figure.
 struct DriftPoint {
     double events = 0, wall = 0, time = 0, drift = 0; // drift: |E - E0| / E0
 };

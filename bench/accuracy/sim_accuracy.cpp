@@ -1,6 +1,6 @@
 // The simulator's accuracy against its cost: every table and figure of docs/accuracy.md's
 // simulator sections (the renderer and encoder have their own benchmarks).
-//   build/bench/accuracy/sim_accuracy SCENE [--seeds 4] [--durations D,...]
+//   build/bench/accuracy/sim_accuracy SCENE [--seeds 8] [--durations D,...]
 //       [--only convergence|numerics|leave-out] [--out out/accuracy] [--figures media]
 // Writes OUT/simulator-tables.md and the figures; prints progress and the headline.
 #include "convergence.hpp"
