@@ -13,12 +13,12 @@ namespace granclock::cli {
 
 namespace {
 
-// "n_1l mean 0.50 +- 0.01 (0.12..0.88)"; no error from a single batch.
+// "n_1l mean 0.50 +- 0.01 (0.12..0.88)"; no error from fewer than 2 batches.
 std::string mean_text(const char* name, const SpeciesSummary& sp) {
     char text[120];
     if (sp.batches < 2)
-        std::snprintf(text, sizeof text, "%s mean %.3f, no error: 1 batch (%.2f..%.2f)", name,
-                      sp.mean, sp.low, sp.high);
+        std::snprintf(text, sizeof text, "%s mean %.3f, no error: under 2 batches (%.2f..%.2f)",
+                      name, sp.mean, sp.low, sp.high);
     else
         std::snprintf(text, sizeof text, "%s mean %.3f +- %.3f (%.2f..%.2f)", name, sp.mean,
                       sp.mean_error, sp.low, sp.high);
