@@ -8,3 +8,4 @@ target_include_directories(test_engine PRIVATE ${PROJECT_SOURCE_DIR}/sim/engine/
 granclock_add_test(test_scene SOURCES test_scene.cpp test_nearest_word.cpp LIBS granclock_scene granclock_engine LABELS unit)
 granclock_add_test(test_extreme SOURCES test_extreme.cpp
   LIBS granclock_engine granclock_scene LABELS unit)
+granclock_add_test(test_batch_means SOURCES test_batch_means.cpp LIBS granclock_analysis LABELS unit)
