@@ -124,8 +124,9 @@ std::string counts_only_cost(const std::string& scene_path, double duration, int
 }
 
 std::string far_hole_events(const std::string& scene_path, double duration) {
-    std::string out = "| hole | divider_face | hole_edge | hole_corner | passages |\n"
-                      "|---|---|---|---|---|\n";
+    std::string out =
+        "| hole | divider_face | hole_edge | hole_corner | rim searches | passages |\n"
+        "|---|---|---|---|---|---|\n";
     for (const bool far : {false, true}) {
         std::vector<std::string> sets;
         // The box twice as high, the hole at its top: above the highest flights of the gas.
@@ -144,6 +145,7 @@ std::string far_hole_events(const std::string& scene_path, double duration) {
                line(" | %.0f | %.0f | %.0f", static_cast<double>(s.of(EventType::DividerFace)),
                     static_cast<double>(s.of(EventType::HoleEdge)),
                     static_cast<double>(s.of(EventType::HoleCorner))) +
+               line(" | %.0f", static_cast<double>(sim.rim_searches())) +
                line(" | %.0f |\n", static_cast<double>(passages));
     }
     return out;

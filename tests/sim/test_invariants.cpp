@@ -84,3 +84,24 @@ TEST_CASE("the invariant check finds two spheres that overlap", "[invariants]") 
                                          {20, 20, 20, 21.5, 20, 20}, {0, 0, 0, 0, 0, 0});
     CHECK_THROWS_WITH(sim.check_invariants(), Catch::Contains("overlaps sphere 0"));
 }
+
+TEST_CASE("the hole's rim is searched only by spheres whose cells reach it", "[invariants]") {
+    // The hole moved to the top of a box twice as high, above every flight of the gas:
+    // no cell the spheres visit reaches its rim, so no contact with it is ever sought.
+    for (const bool far : {false, true}) {
+        std::vector<std::string> sets;
+        if (far)
+            sets = {"container.height=300", "container.hole_center_z=290",
+                    "container.hole_height=10"};
+        SceneReader reader(default_scene_text(), "<embedded>", sets);
+        const Scene scene = read_scene(reader);
+        Simulator sim(scene.system, scene.engine, scene.initial);
+        sim.advance_to(500);
+        INFO((far ? "hole out of reach" : "the default hole") << ": " << sim.rim_searches());
+        if (far)
+            CHECK(sim.rim_searches() == 0);
+        else
+            CHECK(sim.rim_searches() > 1000);
+        CHECK(sim.stats().of(EventType::DividerFace) > 0);
+    }
+}

@@ -118,6 +118,7 @@ struct Simulator::Impl {
     detail::Calendar calendar;
     std::mt19937_64 rng;
     EventStats stats;
+    mutable std::uint64_t rim_searches = 0; // diagnostics: the predictions are const
     std::unique_ptr<detail::FloorDrive> floor;
 
     double origin = 0;        // absolute time of local time 0, a boundary of the rebase grid
@@ -324,8 +325,9 @@ struct Simulator::Impl {
     }
     void predict_divider(const detail::Motion& m, double r, std::uint8_t flags, double horizon,
                          Candidate& best) const {
-        const auto part =
-            geometry.divider(m, r, std::min(horizon, best.tau), (flags & kNearRim) != 0);
+        const bool near_rim = (flags & kNearRim) != 0;
+        rim_searches += near_rim ? 1 : 0;
+        const auto part = geometry.divider(m, r, std::min(horizon, best.tau), near_rim);
         best.offer(part.tau, wall_prediction(part.part));
     }
 
@@ -781,6 +783,9 @@ const System& Simulator::system() const {
 }
 const EventStats& Simulator::stats() const {
     return impl_->stats;
+}
+std::uint64_t Simulator::rim_searches() const {
+    return impl_->rim_searches;
 }
 double Simulator::floor_height() const {
     return impl_->floor->height_at(impl_->now);

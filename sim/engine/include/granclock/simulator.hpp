@@ -57,6 +57,9 @@ class Simulator {
     std::vector<std::uint8_t> species() const; // per particle, kSmall or kLarge
     double floor_height() const;               // the floor's z at time()
     const EventStats& stats() const;
+    // Contact searches against the hole's edges and corners since this simulator was
+    // made (diagnostics: not saved with a checkpoint).
+    std::uint64_t rim_searches() const;
 
     // The engine's own invariants (tests run it every few events): every sphere in the
     // cell its centre lies in and in that cell's list, the calendar consistent and its
