@@ -32,6 +32,9 @@ class FloorDrive {
     virtual double contact(const Motion& m, double r, double /*now*/, double /*horizon*/) const {
         return time_to_fall_to(m.p[2], m.v[2], m.g, r);
     }
+    // Whether contact() searches the floor's motion up to the horizon, at a cost that
+    // grows with it (a moving floor), rather than solving in closed form.
+    virtual bool searches_to_horizon() const { return false; }
     // Rule: the velocity after the hit, for the restitution `e` the TC model allows;
     // returns the coefficient it applied (1 where none applies).
     virtual double collide(Vec3& v, double e, const FloorHit& hit, std::mt19937_64& rng) const = 0;
