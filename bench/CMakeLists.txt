@@ -1,4 +1,6 @@
 # Benchmarks: programs that print "name: value" lines; they are not tests.
+add_library(granclock_bench_timing INTERFACE) # bench_timing.hpp
+target_include_directories(granclock_bench_timing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(engine)
 add_subdirectory(flux)
 if(GRANCLOCK_WITH_RENDER)

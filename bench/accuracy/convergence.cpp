@@ -1,4 +1,5 @@
 #include "convergence.hpp"
+#include "bench_timing.hpp"
 
 #include "granclock/simulator.hpp"
 
@@ -25,7 +26,7 @@ std::vector<Checkpoint> converge(const Scene& scene, std::uint64_t seed,
             sim.advance_to(static_cast<double>(k) * interval);
             counts.push_back(sim.counts());
         }
-        wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        wall += bench::seconds_since(start);
         out.push_back({duration, wall, sim.stats().total(), summarize_populations(counts)});
     }
     return out;

@@ -1,4 +1,5 @@
 #include "leave_out.hpp"
+#include "bench_timing.hpp"
 
 #include "granclock/capture.hpp"
 #include "granclock/run.hpp"
@@ -15,10 +16,7 @@
 namespace granclock::accuracy {
 namespace {
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
+using granclock::bench::median;
 
 // "1.234 (1.200..1.300)": the median and the range of the repeats.
 std::string summary(const std::vector<double>& v) {
@@ -67,7 +65,7 @@ PreparedRun prepare(const std::string& scene_path, std::vector<std::string> sets
 double execute(Run& run) {
     const auto start = std::chrono::steady_clock::now();
     run.execute([] { return false; }, [](const Simulator&, const RunLog&) {});
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return bench::seconds_since(start);
 }
 
 double bare_engine(const std::string& scene_path, double duration) {
@@ -76,7 +74,7 @@ double bare_engine(const std::string& scene_path, double duration) {
     Simulator sim(scene.system, scene.engine, scene.initial);
     const auto start = std::chrono::steady_clock::now();
     sim.advance_to(duration);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return bench::seconds_since(start);
 }
 
 std::string line(const char* format, double a, double b = 0, double c = 0) {

@@ -1,4 +1,5 @@
 #include "numerics.hpp"
+#include "bench_timing.hpp"
 
 #include "convergence.hpp"
 
@@ -13,9 +14,7 @@
 namespace granclock::accuracy {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using granclock::bench::seconds_since;
 
 double relative_drift(const Simulator& sim, double e0) {
     return std::abs(sim.energy().total() - e0) / std::abs(e0);

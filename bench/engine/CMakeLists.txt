@@ -1,3 +1,4 @@
 add_executable(engine_bench engine_bench.cpp)
 target_link_libraries(engine_bench PRIVATE granclock_engine granclock_scene)
+target_link_libraries(engine_bench PRIVATE granclock_bench_timing)
 granclock_warnings(engine_bench)

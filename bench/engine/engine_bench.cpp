@@ -10,6 +10,8 @@
 #include "granclock/scene.hpp"
 #include "granclock/simulator.hpp"
 
+#include "bench_timing.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +24,8 @@ using namespace granclock;
 
 namespace {
 
+using granclock::bench::median;
+
 struct Rates {
     double collisions_per_second;
     double events_per_second;
@@ -32,11 +36,6 @@ double cpu_seconds() {
     timespec now{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
     return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
 }
 
 // Medians over `repeats` runs of `events` events each.

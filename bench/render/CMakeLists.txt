@@ -4,4 +4,5 @@
 add_executable(render_bench render_bench.cpp povray_scene.cpp)
 target_link_libraries(render_bench PRIVATE granclock_render granclock_plot granclock_engine
                                            granclock_scene granclock_files)
+target_link_libraries(render_bench PRIVATE granclock_bench_timing)
 granclock_warnings(render_bench)

@@ -9,6 +9,7 @@
 // averaged 2x2 (64 samples per pixel): PSNR, mean channel difference (everywhere and on
 // the outlines), largest difference, and the median draw time of 5. The markdown table
 // goes to TABLE, the mean differences against the draw time to FIGURE (docs/accuracy.md).
+#include "bench_timing.hpp"
 #include "povray_scene.hpp"
 
 #include "granclock/atomic_file.hpp"
@@ -31,6 +32,8 @@
 using namespace granclock;
 
 namespace {
+
+using granclock::bench::seconds_since;
 
 struct Frame {
     Container container;
@@ -56,10 +59,6 @@ Frame gas(int n, unsigned seed) {
         f.positions.insert(f.positions.end(), {2 + 96 * u(rng), 2 + 46 * u(rng), 2 + top * u(rng)});
     }
     return f;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 double frames_per_second(render::Renderer& renderer, int n, int samples) {
@@ -120,10 +119,8 @@ std::vector<double> median_draw_seconds(render::Renderer& renderer, const render
             seconds[k].push_back(seconds_since(start));
         }
     std::vector<double> medians;
-    for (auto& s : seconds) {
-        std::nth_element(s.begin(), s.begin() + kRepeats / 2, s.end());
-        medians.push_back(s[kRepeats / 2]);
-    }
+    for (const auto& s : seconds)
+        medians.push_back(bench::median(s));
     return medians;
 }
 

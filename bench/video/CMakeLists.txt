@@ -8,4 +8,5 @@ pkg_check_modules(BENCH_AVFILTER REQUIRED IMPORTED_TARGET libavfilter libavutil)
 add_executable(bench_movie bench_movie.cpp frame_ssim.cpp)
 target_link_libraries(bench_movie PRIVATE granclock_capture granclock_engine granclock_scene granclock_files
                                           PkgConfig::BENCH_CAIRO PkgConfig::BENCH_AVFILTER)
+target_link_libraries(bench_movie PRIVATE granclock_bench_timing)
 granclock_warnings(bench_movie)

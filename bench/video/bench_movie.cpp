@@ -15,6 +15,7 @@
 // encoding. The live movie of `granclock run --movie` is then timed end to end with the
 // program's own MovieRecorder fed by a Simulator; a synthetic 3D view (moving
 // rectangles) isolates the plotting and encoding part and drives the PNG + ffmpeg route.
+#include "bench_timing.hpp"
 #include "frame_ssim.hpp"
 
 #include "granclock/atomic_file.hpp"
@@ -50,6 +51,8 @@
 using namespace granclock;
 
 namespace {
+
+using granclock::bench::median;
 
 constexpr double kFrameInterval = 2.0; // simulated time per frame
 constexpr double kDuration = 2000;
@@ -248,11 +251,6 @@ const std::vector<Encoding>& quality_cases() {
         return c;
     }();
     return cases;
-}
-
-double median(std::vector<double> values) {
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    return values[values.size() / 2];
 }
 
 // Sum of squared RGB differences and the number of values compared.
