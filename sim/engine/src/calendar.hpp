@@ -24,9 +24,7 @@ class Calendar {
     // to a particle's next event, so that few predictions wait in the overflow
     // (measured on the default scene: fewer instructions than one bucket a particle).
     void reset(const std::vector<double>& times) {
-        entry_.assign(times.size(), Entry{});
-        for (std::size_t i = 0; i < times.size(); ++i)
-            entry_[i].time = times[i];
+        time_ = times;
         const int n = static_cast<int>(times.size());
         bucket_count_ = 1;
         while (bucket_count_ < kBucketsPerParticle * n)
@@ -39,7 +37,7 @@ class Calendar {
 
     void update(int particle, double time) {
         unlink(particle);
-        entry_[particle].time = time;
+        time_[particle] = time;
         const std::int64_t bucket = bucket_of(time);
         if (bucket != kNoTime && bucket < current_) {
             // Earlier than the bucket the calendar stands at: the engine never does this
@@ -60,20 +58,20 @@ class Calendar {
         if (!earliest_known_) find_earliest();
         return earliest_;
     }
-    double earliest_time() { return entry_[earliest()].time; }
-    double time_of(int particle) const { return entry_[particle].time; }
+    double earliest_time() { return time_[earliest()]; }
+    double time_of(int particle) const { return time_[particle]; }
 
     // What is wrong with the lists, or nothing: every particle linked both ways in the
     // list its time belongs to, and no bucket before the current one in use.
     std::string fault() const {
-        std::vector<int> seen(entry_.size(), 0);
-        for (int list = 0; list < static_cast<int>(head_.size()); ++list)
-            for (int i = head_[list], before = -1; i >= 0; before = i, i = entry_[i].next) {
+        std::vector<int> seen(time_.size(), 0);
+        for (int list = 0; list < list_count(); ++list)
+            for (int i = link_[head_slot(list)], before = head_slot(list); i != end();
+                 before = i, i = link_[i]) {
                 ++seen[i];
-                const Entry& e = entry_[i];
-                if (e.list != list || e.prev != before)
+                if (list_[i] != list || prev_[i] != before)
                     return "particle " + std::to_string(i) + " is linked wrongly";
-                const std::int64_t bucket = bucket_of(e.time);
+                const std::int64_t bucket = bucket_of(time_[i]);
                 if (list_of(bucket) != list)
                     return "particle " + std::to_string(i) + " is not in its time's list";
                 if (list < bucket_count_ && bucket < current_)
@@ -91,14 +89,14 @@ class Calendar {
     static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min();
 
     bool before(int a, int b) const {
-        const double ta = entry_[a].time, tb = entry_[b].time;
+        const double ta = time_[a], tb = time_[b];
         return ta < tb || (ta == tb && a < b);
     }
 
     double lowest_finite() const {
         double lowest = kInf;
-        for (const Entry& e : entry_)
-            lowest = std::min(lowest, e.time);
+        for (const double t : time_)
+            lowest = std::min(lowest, t);
         return std::isfinite(lowest) ? lowest : 0.0;
     }
 
@@ -106,18 +104,20 @@ class Calendar {
     double choose_width(int n) const {
         double sum = 0;
         int finite = 0;
-        for (const Entry& e : entry_)
-            if (std::isfinite(e.time)) sum += e.time - origin_, ++finite;
+        for (const double t : time_)
+            if (std::isfinite(t)) sum += t - origin_, ++finite;
         const double mean_ahead = finite > 0 ? sum / finite : 0.0;
         return mean_ahead > 0 ? 2.0 * mean_ahead / std::max(n, 1) : 1.0;
     }
 
     void rebuild() {
-        const int n = static_cast<int>(entry_.size());
-        head_.assign(bucket_count_ + 2, -1);
+        const int n = static_cast<int>(time_.size());
+        link_.assign(n + 1 + list_count(), n);
+        prev_.assign(n + 1, n);
+        list_.assign(n, 0);
         window_start_ = current_ = 0;
         for (int i = 0; i < n; ++i)
-            link(i, bucket_of(entry_[i].time));
+            link(i, bucket_of(time_[i]));
         earliest_known_ = false;
     }
 
@@ -134,30 +134,37 @@ class Calendar {
     // Lists: the ring's buckets, then the overflow, then the infinite times.
     int overflow_list() const { return bucket_count_; }
     int no_time_list() const { return bucket_count_ + 1; }
+    int list_count() const { return bucket_count_ + 2; }
     int list_of(std::int64_t bucket) const {
         if (bucket == kNoTime) return no_time_list();
         if (bucket >= window_start_ + bucket_count_) return overflow_list();
         return static_cast<int>(bucket & (bucket_count_ - 1));
     }
 
+    // The lists are singly linked through link_, which holds each particle's successor
+    // and, after the end marker, each list's first particle; prev_ holds the slot of
+    // link_ that points at a particle. So linking and unlinking take no branch on a
+    // list's ends: the end marker is a particle number one past the last, whose prev_
+    // slot takes the writes at a list's end. (A branch there, mispredicted about as
+    // often as taken, cost more than the two writes.)
+    int end() const { return static_cast<int>(time_.size()); }
+    int head_slot(int list) const { return end() + 1 + list; }
+
     void link(int i, std::int64_t bucket) {
         const int list = list_of(bucket);
-        int& head = head_[list];
-        Entry& e = entry_[i];
-        e.list = list;
-        e.prev = -1;
-        e.next = head;
-        if (head >= 0) entry_[head].prev = i;
-        head = i;
+        const int slot = head_slot(list);
+        const int first = link_[slot];
+        list_[i] = list;
+        link_[i] = first;
+        prev_[first] = i;
+        prev_[i] = slot;
+        link_[slot] = i;
     }
 
     void unlink(int i) {
-        const Entry& e = entry_[i];
-        if (e.prev >= 0)
-            entry_[e.prev].next = e.next;
-        else
-            head_[e.list] = e.next;
-        if (e.next >= 0) entry_[e.next].prev = e.prev;
+        const int after = link_[i];
+        link_[prev_[i]] = after;
+        prev_[after] = prev_[i];
     }
 
     // Steps to the first non-empty bucket, moving the window on over the overflow when
@@ -165,17 +172,19 @@ class Calendar {
     void find_earliest() {
         while (true) {
             for (; current_ < window_start_ + bucket_count_; ++current_) {
-                const int head = head_[current_ & (bucket_count_ - 1)];
-                if (head >= 0) return take_earliest_of(head);
+                const int first =
+                    link_[head_slot(static_cast<int>(current_ & (bucket_count_ - 1)))];
+                if (first != end()) return take_earliest_of(first);
             }
-            if (head_[overflow_list()] < 0) return take_earliest_of(head_[no_time_list()]);
+            if (link_[head_slot(overflow_list())] == end())
+                return take_earliest_of(link_[head_slot(no_time_list())]);
             advance_window();
         }
     }
 
-    void take_earliest_of(int head) {
-        earliest_ = head >= 0 ? head : 0; // nothing ahead of anyone: still a valid index
-        for (int i = head; i >= 0; i = entry_[i].next)
+    void take_earliest_of(int first) {
+        earliest_ = first != end() ? first : 0; // nothing ahead of anyone: still a valid index
+        for (int i = first; i != end(); i = link_[i])
             if (before(i, earliest_)) earliest_ = i;
         earliest_known_ = true;
     }
@@ -184,34 +193,26 @@ class Calendar {
     // what now falls inside it moves from the overflow into the buckets.
     void advance_window() {
         std::int64_t first = std::numeric_limits<std::int64_t>::max();
-        for (int i = head_[overflow_list()]; i >= 0; i = entry_[i].next)
-            first = std::min(first, bucket_of(entry_[i].time));
+        const int overflow = head_slot(overflow_list());
+        for (int i = link_[overflow]; i != end(); i = link_[i])
+            first = std::min(first, bucket_of(time_[i]));
         window_start_ = current_ = first;
-        int i = head_[overflow_list()];
-        head_[overflow_list()] = -1;
-        while (i >= 0) {
-            const int following = entry_[i].next;
-            link(i, bucket_of(entry_[i].time));
+        int i = link_[overflow];
+        link_[overflow] = end();
+        while (i != end()) {
+            const int following = link_[i];
+            link(i, bucket_of(time_[i]));
             i = following;
         }
     }
 
-    // A particle's time and its place in its list, side by side: an update touches one
-    // entry, not four arrays.
-    struct Entry {
-        double time = kInf;
-        int next = -1, prev = -1, list = 0;
-    };
-    std::vector<double> times() const {
-        std::vector<double> out;
-        for (const Entry& e : entry_)
-            out.push_back(e.time);
-        return out;
-    }
+    std::vector<double> times() const { return time_; }
 
-    std::vector<Entry> entry_;
-    std::vector<int> head_; // per list
-    int bucket_count_ = 1;  // a power of two
+    std::vector<double> time_; // per particle
+    std::vector<int> list_;    // per particle
+    std::vector<int> link_;    // per particle, the end marker, then per list
+    std::vector<int> prev_;    // per particle, and the end marker's
+    int bucket_count_ = 1;     // a power of two
     double origin_ = 0, width_ = 1, inverse_width_ = 1;
     std::int64_t window_start_ = 0, current_ = 0; // bucket numbers
     int earliest_ = 0;
