@@ -8,6 +8,8 @@
 // whatever the width: the width changes speed, never a trajectory.
 #pragma once
 
+#include "slot_lists.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -66,10 +68,10 @@ class Calendar {
     std::string fault() const {
         std::vector<int> seen(time_.size(), 0);
         for (int list = 0; list < list_count(); ++list)
-            for (int i = link_[head_slot(list)], before = head_slot(list); i != end();
-                 before = i, i = link_[i]) {
+            for (int i = lists_.first(list), before = -1; i != lists_.end();
+                 before = i, i = lists_.next(i)) {
                 ++seen[i];
-                if (list_[i] != list || prev_[i] != before)
+                if (list_[i] != list || !lists_.linked_after(i, before, list))
                     return "particle " + std::to_string(i) + " is linked wrongly";
                 const std::int64_t bucket = bucket_of(time_[i]);
                 if (list_of(bucket) != list)
@@ -112,8 +114,7 @@ class Calendar {
 
     void rebuild() {
         const int n = static_cast<int>(time_.size());
-        link_.assign(n + 1 + list_count(), n);
-        prev_.assign(n + 1, n);
+        lists_.reset(n, list_count());
         list_.assign(n, 0);
         window_start_ = current_ = 0;
         for (int i = 0; i < n; ++i)
@@ -141,50 +142,29 @@ class Calendar {
         return static_cast<int>(bucket & (bucket_count_ - 1));
     }
 
-    // The lists are singly linked through link_, which holds each particle's successor
-    // and, after the end marker, each list's first particle; prev_ holds the slot of
-    // link_ that points at a particle. So linking and unlinking take no branch on a
-    // list's ends: the end marker is a particle number one past the last, whose prev_
-    // slot takes the writes at a list's end. (A branch there, mispredicted about as
-    // often as taken, cost more than the two writes.)
-    int end() const { return static_cast<int>(time_.size()); }
-    int head_slot(int list) const { return end() + 1 + list; }
-
     void link(int i, std::int64_t bucket) {
-        const int list = list_of(bucket);
-        const int slot = head_slot(list);
-        const int first = link_[slot];
-        list_[i] = list;
-        link_[i] = first;
-        prev_[first] = i;
-        prev_[i] = slot;
-        link_[slot] = i;
+        list_[i] = list_of(bucket);
+        lists_.link(i, list_[i]);
     }
-
-    void unlink(int i) {
-        const int after = link_[i];
-        link_[prev_[i]] = after;
-        prev_[after] = prev_[i];
-    }
+    void unlink(int i) { lists_.unlink(i); }
 
     // Steps to the first non-empty bucket, moving the window on over the overflow when
     // the ring is empty, and scans that bucket.
     void find_earliest() {
         while (true) {
             for (; current_ < window_start_ + bucket_count_; ++current_) {
-                const int first =
-                    link_[head_slot(static_cast<int>(current_ & (bucket_count_ - 1)))];
-                if (first != end()) return take_earliest_of(first);
+                const int first = lists_.first(static_cast<int>(current_ & (bucket_count_ - 1)));
+                if (first != lists_.end()) return take_earliest_of(first);
             }
-            if (link_[head_slot(overflow_list())] == end())
-                return take_earliest_of(link_[head_slot(no_time_list())]);
+            if (lists_.empty(overflow_list()))
+                return take_earliest_of(lists_.first(no_time_list()));
             advance_window();
         }
     }
 
     void take_earliest_of(int first) {
-        earliest_ = first != end() ? first : 0; // nothing ahead of anyone: still a valid index
-        for (int i = first; i != end(); i = link_[i])
+        earliest_ = first != lists_.end() ? first : 0; // nothing ahead: still a valid index
+        for (int i = first; i != lists_.end(); i = lists_.next(i))
             if (before(i, earliest_)) earliest_ = i;
         earliest_known_ = true;
     }
@@ -193,14 +173,13 @@ class Calendar {
     // what now falls inside it moves from the overflow into the buckets.
     void advance_window() {
         std::int64_t first = std::numeric_limits<std::int64_t>::max();
-        const int overflow = head_slot(overflow_list());
-        for (int i = link_[overflow]; i != end(); i = link_[i])
+        for (int i = lists_.first(overflow_list()); i != lists_.end(); i = lists_.next(i))
             first = std::min(first, bucket_of(time_[i]));
         window_start_ = current_ = first;
-        int i = link_[overflow];
-        link_[overflow] = end();
-        while (i != end()) {
-            const int following = link_[i];
+        int i = lists_.first(overflow_list());
+        lists_.clear(overflow_list());
+        while (i != lists_.end()) {
+            const int following = lists_.next(i);
             link(i, bucket_of(time_[i]));
             i = following;
         }
@@ -210,8 +189,7 @@ class Calendar {
 
     std::vector<double> time_; // per particle
     std::vector<int> list_;    // per particle
-    std::vector<int> link_;    // per particle, the end marker, then per list
-    std::vector<int> prev_;    // per particle, and the end marker's
+    SlotLists lists_;          // the ring's buckets, the overflow, the infinite times
     int bucket_count_ = 1;     // a power of two
     double origin_ = 0, width_ = 1, inverse_width_ = 1;
     std::int64_t window_start_ = 0, current_ = 0; // bucket numbers

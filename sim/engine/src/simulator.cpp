@@ -5,6 +5,7 @@
 #include "floor_drive.hpp"
 #include "geometry.hpp"
 #include "placement.hpp"
+#include "slot_lists.hpp"
 #include "state_check.hpp"
 
 #include "granclock/errors.hpp"
@@ -29,7 +30,7 @@ struct Particle {
     double t = 0;              // local time of x, v
     double last_collision = 0; // local time of the last collision (TC model)
     std::uint32_t version = 0; // bumped whenever the velocity changes
-    int cell = -1, next = -1, prev = -1;
+    int cell = -1;             // index of the cell it is listed in
     std::uint8_t species = 0;
 };
 
@@ -125,9 +126,9 @@ struct Simulator::Impl {
     double now = 0;           // local time
     bool at_boundary = false; // rebased, and no event processed since
 
-    // Cells: the first sphere of each and what the spheres in it can reach.
+    // Cells: the spheres in each and what they can reach.
     detail::CellGrid grid;
-    std::vector<int> cell_head;
+    detail::SlotLists cell_lists;
     std::vector<std::uint8_t> cell_flags;
 
     CollisionObserver observer = nullptr;
@@ -174,7 +175,6 @@ struct Simulator::Impl {
     static constexpr double kBedLayers = 2;
 
     void setup_cells() {
-        cell_head.assign(grid.padded_size(), -1);
         cell_flags.assign(grid.padded_size(), 0);
         for (int iz = 0; iz < grid.count(2); ++iz)
             for (int iy = 0; iy < grid.count(1); ++iy)
@@ -210,21 +210,8 @@ struct Simulator::Impl {
     }
 
     void cell_insert(int i, int cell) {
-        Particle& p = particles[i];
-        p.cell = cell;
-        p.prev = -1;
-        p.next = cell_head[cell];
-        if (p.next >= 0) particles[p.next].prev = i;
-        cell_head[cell] = i;
-    }
-
-    void cell_remove(int i) {
-        Particle& p = particles[i];
-        if (p.prev >= 0)
-            particles[p.prev].next = p.next;
-        else
-            cell_head[p.cell] = p.next;
-        if (p.next >= 0) particles[p.next].prev = p.prev;
+        particles[i].cell = cell;
+        cell_lists.link(i, cell);
     }
 
     // ---- free flight -------------------------------------------------------------------
@@ -387,7 +374,8 @@ struct Simulator::Impl {
                      const std::array<int, kCells>& offsets, Candidate& best) const {
         const int cell = particles[i].cell;
         for (const int offset : offsets)
-            for (int j = cell_head[cell + offset]; j >= 0; j = particles[j].next) {
+            for (int j = cell_lists.first(cell + offset); j != cell_lists.end();
+                 j = cell_lists.next(j)) {
                 if (j == i) continue;
                 best.offer(pair_contact(m, motion_at(j, now), r + radius(j)),
                            {EventType::Pair, WallPart::XLow, 0, j, particles[j].version});
@@ -546,7 +534,7 @@ struct Simulator::Impl {
         auto& ic = plans[i].cell;
         if (axis_of(face) == 0) notify_if_through_hole(i, ic[0], upward(face));
         ic[axis_of(face)] += upward(face) ? 1 : -1;
-        cell_remove(i);
+        cell_lists.unlink(i);
         cell_insert(i, grid.index(ic));
     }
 
@@ -612,7 +600,7 @@ struct Simulator::Impl {
     double next_boundary() const { return origin + options.rebase_interval; }
 
     void rebuild() {
-        std::fill(cell_head.begin(), cell_head.end(), -1);
+        cell_lists.reset(static_cast<int>(particles.size()), static_cast<int>(grid.padded_size()));
         plans.assign(particles.size(), Plan{});
         for (std::size_t i = 0; i < particles.size(); ++i) {
             plans[i].cell = grid.coords_of(particles[i].x.data());
@@ -649,10 +637,11 @@ struct Simulator::Impl {
     // Each sphere once in the list of its cell, linked both ways.
     std::string cell_list_fault() const {
         std::size_t listed = 0;
-        for (int cell = 0; cell < static_cast<int>(cell_head.size()); ++cell)
-            for (int j = cell_head[cell], before = -1; j >= 0; before = j, j = particles[j].next) {
+        for (int cell = 0; cell < static_cast<int>(grid.padded_size()); ++cell)
+            for (int j = cell_lists.first(cell), before = -1; j != cell_lists.end();
+                 before = j, j = cell_lists.next(j)) {
                 ++listed;
-                if (particles[j].cell != cell || particles[j].prev != before)
+                if (particles[j].cell != cell || !cell_lists.linked_after(j, before, cell))
                     return "sphere " + std::to_string(j) + " is linked wrongly in the cell lists";
             }
         if (listed != particles.size()) return "the cell lists hold another number of spheres";
