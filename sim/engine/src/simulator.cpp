@@ -368,14 +368,22 @@ struct Simulator::Impl {
         }
     }
 
-    // Pairs with the spheres in the cells at the given index offsets from i's cell.
+    // Pairs with the spheres in the cells at the given index offsets from i's cell. The
+    // occupied cells are gathered first, without a branch on whether each is empty:
+    // in a dilute gas that branch went either way and was mispredicted more than any other.
     template <std::size_t kCells>
     void offer_pairs(int i, const detail::Motion& m, double r,
                      const std::array<int, kCells>& offsets, Candidate& best) const {
         const int cell = particles[i].cell;
-        for (const int offset : offsets)
-            for (int j = cell_lists.first(cell + offset); j != cell_lists.end();
-                 j = cell_lists.next(j)) {
+        std::array<int, kCells> firsts;
+        int occupied = 0;
+        for (const int offset : offsets) {
+            const int first = cell_lists.first(cell + offset);
+            firsts[occupied] = first;
+            occupied += first != cell_lists.end() ? 1 : 0;
+        }
+        for (int k = 0; k < occupied; ++k)
+            for (int j = firsts[k]; j != cell_lists.end(); j = cell_lists.next(j)) {
                 if (j == i) continue;
                 best.offer(pair_contact(m, motion_at(j, now), r + radius(j)),
                            {EventType::Pair, WallPart::XLow, 0, j, particles[j].version});
