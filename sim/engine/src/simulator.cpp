@@ -273,10 +273,11 @@ struct Simulator::Impl {
     // The earliest of the three exits; on a tie the lower axis, as x, y, z were offered.
     Candidate cell_crossing(int i) const {
         const Plan& plan = plans[i];
-        int first = 0;
-        for (int d = 1; d < 3; ++d)
-            if (plan.exit_at[d] < plan.exit_at[first]) first = d;
-        if (plan.exit_at[first] == kNever) return {};
+        // As selections, not branches: which axis comes first is anybody's guess.
+        const auto& at = plan.exit_at;
+        const int first_of_xy = at[1] < at[0] ? 1 : 0;
+        const int first = at[2] < at[first_of_xy] ? 2 : first_of_xy;
+        if (at[first] == kNever) return {};
         const bool up = (plan.exit_up >> first) & 1u;
         return {plan.exit_at[first] - now, crossing_prediction(face_of(first, up))};
     }
@@ -540,18 +541,19 @@ struct Simulator::Impl {
 
     void cross_cell(int i, CellFace face) {
         auto& ic = plans[i].cell;
-        if (axis_of(face) == 0) notify_if_through_hole(i, ic[0], upward(face));
-        ic[axis_of(face)] += upward(face) ? 1 : -1;
+        if (crossing_observer) notify_if_through_hole(i, face, ic[0]);
+        ic[axis_of(face)] += 2 * static_cast<int>(upward(face)) - 1;
         cell_lists.unlink(i);
         cell_insert(i, grid.index(ic));
     }
 
     // The divider lies on the boundary between the two middle columns of cells, so a
-    // crossing of that boundary is a passage through the hole.
-    void notify_if_through_hole(int i, int column, bool rightwards) {
-        if (!crossing_observer) return;
+    // crossing of that boundary is a passage through the hole. `column`: the column
+    // left. One branch, nearly always not taken: the axis is anybody's guess.
+    void notify_if_through_hole(int i, CellFace face, int column) {
+        const bool rightwards = upward(face);
         const int last_left = grid.count(0) / 2 - 1;
-        if (column != (rightwards ? last_left : last_left + 1)) return;
+        if (!((axis_of(face) == 0) & (column == last_left + (rightwards ? 0 : 1)))) return;
         crossing_observer({origin + now, particles[i].species, rightwards ? kLeftSide : kRightSide},
                           crossing_user);
     }
