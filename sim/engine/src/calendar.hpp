@@ -27,6 +27,7 @@ class Calendar {
     // (measured on the default scene: fewer instructions than one bucket a particle).
     void reset(const std::vector<double>& times) {
         time_ = times;
+        time_.push_back(kInf); // the end marker's, later than every particle's
         const int n = static_cast<int>(times.size());
         bucket_count_ = 1;
         while (bucket_count_ < kBucketsPerParticle * n)
@@ -48,11 +49,7 @@ class Calendar {
             current_ = bucket;
         }
         link(particle, bucket);
-        if (!earliest_known_) return;
-        if (particle == earliest_)
-            earliest_known_ = false;
-        else if (before(particle, earliest_))
-            earliest_ = particle;
+        if (earliest_known_) keep_two_earliest(particle);
     }
 
     // Not const: finding the earliest moves the calendar on to it.
@@ -66,7 +63,7 @@ class Calendar {
     // What is wrong with the lists, or nothing: every particle linked both ways in the
     // list its time belongs to, and no bucket before the current one in use.
     std::string fault() const {
-        std::vector<int> seen(time_.size(), 0);
+        std::vector<int> seen(lists_.end(), 0);
         for (int list = 0; list < list_count(); ++list)
             for (int i = lists_.first(list), before = -1; i != lists_.end();
                  before = i, i = lists_.next(i)) {
@@ -90,9 +87,10 @@ class Calendar {
     // The bucket number of an infinite time, below every other.
     static constexpr std::int64_t kNoTime = std::numeric_limits<std::int64_t>::min();
 
+    // Without short cuts, so that it compiles to a selection rather than branches.
     bool before(int a, int b) const {
         const double ta = time_[a], tb = time_[b];
-        return ta < tb || (ta == tb && a < b);
+        return (ta < tb) | ((ta == tb) & (a < b));
     }
 
     double lowest_finite() const {
@@ -113,7 +111,7 @@ class Calendar {
     }
 
     void rebuild() {
-        const int n = static_cast<int>(time_.size());
+        const int n = static_cast<int>(time_.size()) - 1;
         lists_.reset(n, list_count());
         list_.assign(n, 0);
         window_start_ = current_ = 0;
@@ -162,11 +160,43 @@ class Calendar {
         }
     }
 
+    // The earliest of the bucket and the next after it in the bucket, if any: every
+    // later bucket's times are later. As selections: which comes first is a guess.
     void take_earliest_of(int first) {
-        earliest_ = first != lists_.end() ? first : 0; // nothing ahead: still a valid index
-        for (int i = first; i != lists_.end(); i = lists_.next(i))
-            if (before(i, earliest_)) earliest_ = i;
+        const int none = lists_.end();            // its time is later than every particle's
+        int earliest = first != none ? first : 0; // nothing ahead: still a valid index
+        int next = none;
+        for (int i = first != none ? lists_.next(first) : none; i != none; i = lists_.next(i)) {
+            const bool earlier = before(i, earliest);
+            next = earlier ? earliest : (before(i, next) ? i : next);
+            earliest = earlier ? i : earliest;
+        }
+        earliest_ = earliest;
+        runner_up_ = next;
         earliest_known_ = true;
+    }
+
+    // After `particle` moved: the earliest and the runner-up as far as they are still
+    // known, so that most events find the next earliest without a scan. The runner-up is
+    // unknown (the end marker) when the particle that moved may now be behind some
+    // particle the calendar has not looked at.
+    void keep_two_earliest(int particle) {
+        const int unknown = lists_.end();
+        if (particle == earliest_) {
+            if (runner_up_ == unknown) {
+                earliest_known_ = false;
+            } else if (!before(particle, runner_up_)) {
+                earliest_ = runner_up_;
+                runner_up_ = unknown;
+            }
+        } else if (before(particle, earliest_)) {
+            runner_up_ = earliest_;
+            earliest_ = particle;
+        } else if (particle == runner_up_) {
+            runner_up_ = unknown;
+        } else if (runner_up_ != unknown && before(particle, runner_up_)) {
+            runner_up_ = particle;
+        }
     }
 
     // The ring is empty: the window starts again at the earliest overflowing time, and
@@ -185,15 +215,16 @@ class Calendar {
         }
     }
 
-    std::vector<double> times() const { return time_; }
+    std::vector<double> times() const { return {time_.begin(), time_.end() - 1}; }
 
-    std::vector<double> time_; // per particle
+    std::vector<double> time_; // per particle, then the end marker's (infinite)
     std::vector<int> list_;    // per particle
     SlotLists lists_;          // the ring's buckets, the overflow, the infinite times
     int bucket_count_ = 1;     // a power of two
     double origin_ = 0, width_ = 1, inverse_width_ = 1;
     std::int64_t window_start_ = 0, current_ = 0; // bucket numbers
     int earliest_ = 0;
+    int runner_up_ = 0; // the end marker when unknown
     bool earliest_known_ = false;
 };
 
