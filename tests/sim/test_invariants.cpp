@@ -86,12 +86,14 @@ TEST_CASE("the invariant check finds two spheres that overlap", "[invariants]") 
 }
 
 TEST_CASE("the hole's rim is searched only by spheres whose cells reach it", "[invariants]") {
-    // The hole moved to the top of a box twice as high, above every flight of the gas:
-    // no cell the spheres visit reaches its rim, so no contact with it is ever sought.
+    // The hole moved to the top of a box twice as high, above every flight of a gas
+    // shaken more gently (at the default V_b = 0.72 the fastest spheres reach z = 275 to
+    // 299 within 500 time units; at 0.5 they stay below 160): no cell the spheres visit
+    // reaches its rim, so no contact with it is ever sought.
     for (const bool far : {false, true}) {
         std::vector<std::string> sets;
         if (far)
-            sets = {"container.height=300", "container.hole_center_z=290",
+            sets = {"drive.vb=0.5", "container.height=300", "container.hole_center_z=290",
                     "container.hole_height=10"};
         SceneReader reader(default_scene_text(), "<embedded>", sets);
         const Scene scene = read_scene(reader);

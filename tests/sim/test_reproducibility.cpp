@@ -148,5 +148,5 @@ TEST_CASE("the default scene's trajectory matches its stored hash", "[reproducib
     sim.advance_to(100); // a boundary of the rebase grid
     const std::uint64_t hash = state_hash(sim.checkpoint(), sim.stats());
     INFO("hash of the state at t = 100: 0x" << std::hex << hash);
-    CHECK(hash == 0xf62bdfeacfc1f741ull);
+    CHECK(hash == 0x616388e1d822b679ull);
 }

@@ -408,12 +408,14 @@ struct Simulator::Impl {
 
     // After i crossed into a new cell through `face` (its velocity unchanged), only the
     // cells that just came into reach hold new partners; the earliest contact with the
-    // others is still the kept one, unless its partner has moved on since.
+    // others is still the kept one. A kept pair whose partner has moved on since is not
+    // looked for here (in a large run that look is a cache miss at every crossing): it
+    // is found stale when it comes up, like any other, and i is predicted again then. No
+    // contact is lost meanwhile: those with the others come no earlier than the kept one,
+    // and the partner, predicted anew when it moved, holds its own contact with i.
     void predict_after_crossing(int i, CellFace face) {
         Plan& plan = plans[i];
         const Prediction& kept = plan.other;
-        if (kept.type == EventType::Pair && particles[kept.partner].version != kept.partner_version)
-            return predict(i);
         const detail::Motion m = motion_at(i, now);
         const double r = radius(i);
         set_exit(i, m, axis_of(face));
