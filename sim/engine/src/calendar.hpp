@@ -68,7 +68,7 @@ class Calendar {
             for (int i = lists_.first(list), before = -1; i != lists_.end();
                  before = i, i = lists_.next(i)) {
                 ++seen[i];
-                if (list_[i] != list || !lists_.linked_after(i, before, list))
+                if (!lists_.linked_after(i, before, list))
                     return "particle " + std::to_string(i) + " is linked wrongly";
                 const std::int64_t bucket = bucket_of(time_[i]);
                 if (list_of(bucket) != list)
@@ -113,7 +113,6 @@ class Calendar {
     void rebuild() {
         const int n = static_cast<int>(time_.size()) - 1;
         lists_.reset(n, list_count());
-        list_.assign(n, 0);
         window_start_ = current_ = 0;
         for (int i = 0; i < n; ++i)
             link(i, bucket_of(time_[i]));
@@ -140,10 +139,7 @@ class Calendar {
         return static_cast<int>(bucket & (bucket_count_ - 1));
     }
 
-    void link(int i, std::int64_t bucket) {
-        list_[i] = list_of(bucket);
-        lists_.link(i, list_[i]);
-    }
+    void link(int i, std::int64_t bucket) { lists_.link(i, list_of(bucket)); }
     void unlink(int i) { lists_.unlink(i); }
 
     // Steps to the first non-empty bucket, moving the window on over the overflow when
@@ -218,7 +214,6 @@ class Calendar {
     std::vector<double> times() const { return {time_.begin(), time_.end() - 1}; }
 
     std::vector<double> time_; // per particle, then the end marker's (infinite)
-    std::vector<int> list_;    // per particle
     SlotLists lists_;          // the ring's buckets, the overflow, the infinite times
     int bucket_count_ = 1;     // a power of two
     double origin_ = 0, width_ = 1, inverse_width_ = 1;

@@ -5,7 +5,6 @@
 #include "floor_drive.hpp"
 #include "geometry.hpp"
 #include "placement.hpp"
-#include "slot_lists.hpp"
 #include "state_check.hpp"
 
 #include "granclock/errors.hpp"
@@ -25,12 +24,12 @@ using detail::WallPart;
 namespace {
 
 struct Particle {
-    Vec3 x;                    // centre at local time t
-    Vec3 v;                    // velocity at local time t
-    double t = 0;              // local time of x, v
-    double last_collision = 0; // local time of the last collision (TC model)
-    std::uint32_t version = 0; // bumped whenever the velocity changes
-    int cell = -1;             // index of the cell it is listed in
+    Vec3 x;                              // centre at local time t
+    Vec3 v;                              // velocity at local time t
+    double t = 0;                        // local time of x, v
+    double last_collision = 0;           // local time of the last collision (TC model)
+    std::uint32_t version = 0;           // bumped whenever the velocity changes
+    int cell = -1, next = -1, prev = -1; // the cell it is listed in, and its neighbours there
     std::uint8_t species = 0;
 };
 
@@ -128,7 +127,7 @@ struct Simulator::Impl {
 
     // Cells: the spheres in each and what they can reach.
     detail::CellGrid grid;
-    detail::SlotLists cell_lists;
+    std::vector<int> cell_head; // the first sphere of each cell, or -1
     std::vector<std::uint8_t> cell_flags;
 
     CollisionObserver observer = nullptr;
@@ -175,6 +174,7 @@ struct Simulator::Impl {
     static constexpr double kBedLayers = 2;
 
     void setup_cells() {
+        cell_head.assign(grid.padded_size(), -1);
         cell_flags.assign(grid.padded_size(), 0);
         for (int iz = 0; iz < grid.count(2); ++iz)
             for (int iy = 0; iy < grid.count(1); ++iy)
@@ -210,8 +210,21 @@ struct Simulator::Impl {
     }
 
     void cell_insert(int i, int cell) {
-        particles[i].cell = cell;
-        cell_lists.link(i, cell);
+        Particle& p = particles[i];
+        p.cell = cell;
+        p.prev = -1;
+        p.next = cell_head[cell];
+        if (p.next >= 0) particles[p.next].prev = i;
+        cell_head[cell] = i;
+    }
+
+    void cell_remove(int i) {
+        Particle& p = particles[i];
+        if (p.prev >= 0)
+            particles[p.prev].next = p.next;
+        else
+            cell_head[p.cell] = p.next;
+        if (p.next >= 0) particles[p.next].prev = p.prev;
     }
 
     // ---- free flight -------------------------------------------------------------------
@@ -379,12 +392,12 @@ struct Simulator::Impl {
         std::array<int, kCells> firsts;
         int occupied = 0;
         for (const int offset : offsets) {
-            const int first = cell_lists.first(cell + offset);
+            const int first = cell_head[cell + offset];
             firsts[occupied] = first;
-            occupied += first != cell_lists.end() ? 1 : 0;
+            occupied += first >= 0 ? 1 : 0;
         }
         for (int k = 0; k < occupied; ++k)
-            for (int j = firsts[k]; j != cell_lists.end(); j = cell_lists.next(j)) {
+            for (int j = firsts[k]; j >= 0; j = particles[j].next) {
                 if (j == i) continue;
                 best.offer(pair_contact(m, motion_at(j, now), r + radius(j)),
                            {EventType::Pair, WallPart::XLow, 0, j, particles[j].version});
@@ -545,7 +558,7 @@ struct Simulator::Impl {
         auto& ic = plans[i].cell;
         if (crossing_observer) notify_if_through_hole(i, face, ic[0]);
         ic[axis_of(face)] += 2 * static_cast<int>(upward(face)) - 1;
-        cell_lists.unlink(i);
+        cell_remove(i);
         cell_insert(i, grid.index(ic));
     }
 
@@ -612,7 +625,7 @@ struct Simulator::Impl {
     double next_boundary() const { return origin + options.rebase_interval; }
 
     void rebuild() {
-        cell_lists.reset(static_cast<int>(particles.size()), static_cast<int>(grid.padded_size()));
+        std::fill(cell_head.begin(), cell_head.end(), -1);
         plans.assign(particles.size(), Plan{});
         for (std::size_t i = 0; i < particles.size(); ++i) {
             plans[i].cell = grid.coords_of(particles[i].x.data());
@@ -649,11 +662,10 @@ struct Simulator::Impl {
     // Each sphere once in the list of its cell, linked both ways.
     std::string cell_list_fault() const {
         std::size_t listed = 0;
-        for (int cell = 0; cell < static_cast<int>(grid.padded_size()); ++cell)
-            for (int j = cell_lists.first(cell), before = -1; j != cell_lists.end();
-                 before = j, j = cell_lists.next(j)) {
+        for (int cell = 0; cell < static_cast<int>(cell_head.size()); ++cell)
+            for (int j = cell_head[cell], before = -1; j >= 0; before = j, j = particles[j].next) {
                 ++listed;
-                if (particles[j].cell != cell || !cell_lists.linked_after(j, before, cell))
+                if (particles[j].cell != cell || particles[j].prev != before)
                     return "sphere " + std::to_string(j) + " is linked wrongly in the cell lists";
             }
         if (listed != particles.size()) return "the cell lists hold another number of spheres";
