@@ -1,13 +1,14 @@
 // Items kept in numbered lists, each item in one list at a time, added and removed in
 // O(1): the calendar's buckets. (The cells' lists of spheres stay in the sphere's own
 // record, read with its motion by every neighbour scan: kept here, they cost 22 % more
-// misses of a 2 MiB cache over the engine bench's scaling runs.) One array of nodes holds, for
-// each item, its successor and the node that points at it, then an end marker's node,
-// then each list's head (its first item). So linking and unlinking take no branch on a
-// list's ends: the end marker is an item number one past the last, whose node takes the
-// writes at a list's end. (Measured on the calendar: a branch there, mispredicted about
-// as often as taken, cost more than the two writes.) An item's two links share a node,
-// so that an update touches as few cache lines as it can in a large run.
+// misses of a 2 MiB cache over the engine bench's scaling runs.)
+//
+// One array of nodes holds, for each item, its successor and the node that points at it
+// (side by side, so that an update touches few cache lines in a large run), then an end
+// marker's node, then each list's head (its first item). So linking and unlinking take no
+// branch on a list's ends: the end marker is an item number one past the last, whose
+// node takes the writes at a list's end. (Measured on the calendar: a branch there,
+// mispredicted about as often as taken, cost more than the two writes.)
 #pragma once
 
 #include <vector>
