@@ -32,9 +32,15 @@ class FloorDrive {
     virtual double contact(const Motion& m, double r, double /*now*/, double /*horizon*/) const {
         return time_to_fall_to(m.p[2], m.v[2], m.g, r);
     }
-    // Whether contact() searches the floor's motion up to the horizon, at a cost that
-    // grows with it (a moving floor), rather than solving in closed form.
-    virtual bool searches_to_horizon() const { return false; }
+    // How far ahead contact() must look for its answer to hold for the whole flight m:
+    // the time after which the flight cannot meet the floor. A fixed floor lies at z = 0,
+    // so a falling sphere has met it by the time its centre is one radius above that. A
+    // moving floor's search costs more the longer it looks (measured: over a whole hop,
+    // the sinusoidal floor ran 1.4 times slower), so it answers kNever: it is searched to
+    // the cell's exit, and again after each crossing near it.
+    virtual double met_by(const Motion& m, double r) const {
+        return time_to_fall_to(m.p[2], m.v[2], m.g, r);
+    }
     // Rule: the velocity after the hit, for the restitution `e` the TC model allows;
     // returns the coefficient it applied (1 where none applies).
     virtual double collide(Vec3& v, double e, const FloorHit& hit, std::mt19937_64& rng) const = 0;

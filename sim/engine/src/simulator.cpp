@@ -336,14 +336,8 @@ struct Simulator::Impl {
     // time after which the flight cannot touch it. 0 for the parts solved in closed form,
     // which need no horizon; kNever when no such time exists.
     double solved_exactly(const detail::Motion&, double) const { return 0.0; }
-    // The floor never lies below z = 0: a falling sphere has met it by the time its
-    // centre is one radius above z = 0. A moving floor's search costs more the longer
-    // it looks (measured: searched over a whole hop, the sinusoidal floor ran 1.4 times
-    // slower), so it looks only to the cell's exit, again after each crossing near it.
-    double floor_met_by(const detail::Motion& m, double r) const {
-        if (floor->searches_to_horizon()) return kNever;
-        return detail::time_to_fall_to(m.p[2], m.v[2], m.g, r);
-    }
+    // The drive knows how far its floor must be searched (FloorDrive::met_by).
+    double floor_met_by(const detail::Motion& m, double r) const { return floor->met_by(m, r); }
     // The divider and the hole's rim lie in the plane x = x_d: out of reach once the
     // centre is more than a radius past it.
     double divider_passed_by(const detail::Motion& m, double r) const {

@@ -24,7 +24,7 @@ class SawToothFloor final : public FloorDrive {
     // are searched one by one while the sphere is low enough to be met: from when it gets
     // there, and not while it flies above the stroke on the way (a sphere kicked off a
     // short stroke would otherwise have every period of its flight searched).
-    bool searches_to_horizon() const override { return true; }
+    double met_by(const Motion&, double) const override { return kNever; }
     double contact(const Motion& m, double r, double now, double horizon) const override {
         const double reach = stroke_ + r; // the highest centre the floor can meet
         const bool above = m.p[2] > reach;

@@ -55,7 +55,7 @@ class SinusoidalFloor final : public FloorDrive {
         return amplitude_ * (1 - std::cos(phase_at(now)));
     }
 
-    bool searches_to_horizon() const override { return true; }
+    double met_by(const Motion&, double) const override { return kNever; }
     double contact(const Motion& m, double r, double now, double horizon) const override {
         const Gap gap{*this, m, r, now};
         // Only where the parabola is within the stroke can it touch; once at z = r (the
