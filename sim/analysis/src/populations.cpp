@@ -108,11 +108,11 @@ void set_period(PopulationSummary& s, const std::vector<double>& upward) {
     s.oscillations = upward.size() >= 2 ? static_cast<int>(upward.size()) - 1 : 0;
     if (s.oscillations == 0) return;
     s.period = (upward.back() - upward.front()) / s.oscillations;
-    if (s.oscillations < 2) return;
-    double sum = 0;
+    // The periods one by one are independent enough to be their own batches.
+    std::vector<double> periods(upward.size() - 1);
     for (std::size_t i = 1; i < upward.size(); ++i)
-        sum += (upward[i] - upward[i - 1] - s.period) * (upward[i] - upward[i - 1] - s.period);
-    s.period_error = std::sqrt(sum / (s.oscillations - 1) / s.oscillations);
+        periods[i - 1] = upward[i] - upward[i - 1];
+    s.period_error = batch_means(periods, 1).error; // 0 from a single oscillation
 }
 
 // The means' errors by batch means over batches of whole periods at least, once the
