@@ -39,7 +39,7 @@ class Calendar {
     }
 
     void update(int particle, double time) {
-        unlink(particle);
+        lists_.unlink(particle);
         time_[particle] = time;
         const std::int64_t bucket = bucket_of(time);
         if (bucket != kNoTime && bucket < current_) {
@@ -140,7 +140,6 @@ class Calendar {
     }
 
     void link(int i, std::int64_t bucket) { lists_.link(i, list_of(bucket)); }
-    void unlink(int i) { lists_.unlink(i); }
 
     // Steps to the first non-empty bucket, moving the window on over the overflow when
     // the ring is empty, and scans that bucket.
