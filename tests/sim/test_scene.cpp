@@ -103,6 +103,21 @@ TEST_CASE("command-line overrides (--set) reach any key; unknown ones are refuse
     CHECK_THROWS_WITH(read(default_scene_text(), {"novalue"}), Contains("key=value"));
 }
 
+TEST_CASE("the default scene takes another drive by --set; another drive's key is refused by "
+          "name",
+          "[scene]") {
+    const Scene thermal =
+        read(default_scene_text(), {"drive.kind=thermal", "drive.temperature=25"});
+    CHECK(thermal.system.drive.kind == DriveKind::Thermal);
+    CHECK(thermal.system.drive.temperature == 25.0);
+    CHECK(read(default_scene_text()).system.drive.vb == 0.72); // the paper's Fig. 2(a2)
+    require_refused("[drive]\nkind = \"thermal\"\nvb = 0.5\n", "drive.vb",
+                    "a key of drive.kind = zero-amplitude, saw-tooth, sinusoidal, not of thermal "
+                    "(which reads drive.temperature)");
+    require_refused("[drive]\nkind = \"zero-amplitude\"\namplitude = 0.5\n", "drive.amplitude",
+                    "not of zero-amplitude (which reads drive.vb)");
+}
+
 TEST_CASE("a sinusoidal floor takes drive.frequency or drive.vb, and each fixes the other",
           "[scene]") {
     const double pi = std::acos(-1.0);
@@ -117,7 +132,7 @@ TEST_CASE("a sinusoidal floor takes drive.frequency or drive.vb, and each fixes 
     require_refused("[drive]\nkind = \"sinusoidal\"\namplitude = 80.0\n", "drive.amplitude",
                     "no room below the ceiling");
     require_refused("[drive]\nkind = \"saw-tooth\"\nfrequency = 2.0\n", "drive.frequency",
-                    "unknown key");
+                    "a key of drive.kind = sinusoidal, not of saw-tooth");
 }
 
 TEST_CASE("a missing scene file is a clear error", "[scene]") {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <string>
+#include <vector>
 
 namespace granclock {
 namespace {
@@ -39,12 +41,44 @@ Species read_species(SceneReader& r, const std::string& table, const Species& fa
     return s;
 }
 
+bool reads_key(const DriveInfo& drive, std::string_view key) {
+    return std::any_of(drive.parameters.begin(), drive.parameters.end(),
+                       [key](const DriveParameter& p) { return p.key == key; });
+}
+
+std::string joined(const std::vector<std::string>& words) {
+    std::string text;
+    for (const std::string& word : words)
+        text += (text.empty() ? "" : ", ") + word;
+    return text;
+}
+
+// A key of another drive, unread, is refused by name: with the drives that read it and
+// the keys the chosen one reads.
+void explain_other_drives_keys(SceneReader& r, const DriveInfo& chosen) {
+    std::vector<std::string> own;
+    for (const DriveParameter& p : chosen.parameters)
+        own.emplace_back(p.key);
+    for (const DriveInfo* other : drive_catalog())
+        for (const DriveParameter& p : other->parameters) {
+            const std::string key(p.key);
+            if (reads_key(chosen, key)) continue;
+            std::vector<std::string> readers;
+            for (const DriveInfo* drive : drive_catalog())
+                if (reads_key(*drive, key)) readers.emplace_back(drive->name);
+            r.explain_if_unread(key, "a key of drive.kind = " + joined(readers) + ", not of " +
+                                         std::string(chosen.name) + " (which reads " + joined(own) +
+                                         ")");
+        }
+}
+
 // The drive named by drive.kind, with the keys of its row in the engine's catalogue.
 Drive read_drive(SceneReader& r) {
     std::vector<std::string> names;
     for (const DriveInfo* drive : drive_catalog())
         names.emplace_back(drive->name);
     const DriveInfo& info = *find_drive(r.text("drive.kind", names.front(), names));
+    explain_other_drives_keys(r, info);
     Drive d;
     d.kind = info.kind;
     for (const DriveParameter& p : info.parameters)
@@ -173,8 +207,7 @@ radius = 2.0
 count = 20
 
 [drive]
-kind = "zero-amplitude"
-vb = 0.72
+kind = "zero-amplitude" # its V_b, drive.vb, is 0.72 unless set
 
 [collisions]
 particle_restitution = 0.9

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -40,6 +41,7 @@ struct SceneReader::Impl {
     toml::table table;
     std::set<std::string> read_keys;
     std::set<std::string> skipped_tables;
+    std::map<std::string, std::string> unread_reasons;
 };
 
 namespace {
@@ -234,6 +236,10 @@ void SceneReader::skip(const std::string& table) {
     impl_->skipped_tables.insert(table);
 }
 
+void SceneReader::explain_if_unread(const std::string& key, std::string reason) {
+    impl_->unread_reasons[key] = std::move(reason);
+}
+
 void SceneReader::finish() const {
     std::vector<std::string> keys;
     collect_leaf_keys(impl_->table, "", keys);
@@ -241,6 +247,9 @@ void SceneReader::finish() const {
         if (impl_->read_keys.count(key) != 0) continue;
         const std::string top = key.substr(0, key.find('.'));
         if (impl_->skipped_tables.count(top) != 0) continue;
+        if (const auto reason = impl_->unread_reasons.find(key);
+            reason != impl_->unread_reasons.end())
+            throw error(key, reason->second);
         const std::vector<std::string> known(impl_->read_keys.begin(), impl_->read_keys.end());
         const auto nearest = nearest_word(key, known);
         throw error(key, "unknown key" + (nearest ? "; did you mean " + *nearest + "?" : "") +

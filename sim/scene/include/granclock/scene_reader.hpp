@@ -53,6 +53,9 @@ class SceneReader {
 
     // Marks a whole table as someone else's, e.g. [camera] for a command that draws nothing.
     void skip(const std::string& table);
+    // Why `key` is refused if nobody reads it, in place of "unknown key" (a key that
+    // belongs to another choice, say).
+    void explain_if_unread(const std::string& key, std::string reason);
     // Throws InputError naming the first key that nobody read.
     void finish() const;
 
