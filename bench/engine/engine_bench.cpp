@@ -4,7 +4,9 @@
 // a thermal floor (the case other event-driven codes can run too), and simulated time
 // per second under the zero-amplitude and the sinusoidal floor.
 //   build/bench/engine/engine_bench [--quick] [--part
-//   default|clustered|thermal|scaling|cells|floors]
+//   default|clustered|thermal|scaling|scaling-clustered|cells|floors] [--set KEY=VALUE]...
+// --set changes a scene key in every scene measured (engine.cell_size=5, say), before
+// the part's own changes.
 // Seconds are this thread's CPU time, so that other work on the machine does not enter
 // the figures (on an idle machine they equal wall time: the engine is one thread).
 #include "granclock/scene.hpp"
@@ -17,6 +19,7 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -56,9 +59,16 @@ Rates measure(Simulator& sim, std::uint64_t events, int repeats) {
     return {median(collisions), median(all), median(cost)};
 }
 
+// The --set keys, shared by every part (set once, in main, before any is measured).
+std::vector<std::string> common_sets;
+
 Scene scene_with(const std::vector<std::string>& sets) {
-    SceneReader reader(default_scene_text(), "<embedded>", sets);
-    return read_scene(reader);
+    std::vector<std::string> all = common_sets;
+    all.insert(all.end(), sets.begin(), sets.end());
+    SceneReader reader(default_scene_text(), "<embedded>", all);
+    Scene scene = read_scene(reader);
+    reader.finish(); // a mistyped --set key is refused, not ignored
+    return scene;
 }
 
 // The default scene with N spheres in a floor widened by N / 400 (same spheres per area).
@@ -158,25 +168,27 @@ void report_cell_sizes(std::uint64_t events, double warmup) {
     }
 }
 
+constexpr const char* kParts[] = {"default",           "clustered", "thermal", "scaling",
+                                  "scaling-clustered", "cells",     "floors"};
+
+bool known_part(const char* name) {
+    return std::any_of(std::begin(kParts), std::end(kParts),
+                       [name](const char* part) { return std::strcmp(part, name) == 0; });
+}
+
+void print_usage() {
+    std::fprintf(stderr, "usage: engine_bench [--quick] [--part NAME] [--set KEY=VALUE]...\n"
+                         "parts:");
+    for (const char* part : kParts)
+        std::fprintf(stderr, " %s", part);
+    std::fprintf(stderr, "\n");
+}
+
 bool wanted(const char* only, const char* part) {
     return only == nullptr || std::strcmp(only, part) == 0;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-    bool quick = false;
-    const char* only = nullptr;
-    for (int a = 1; a < argc; ++a) {
-        if (std::strcmp(argv[a], "--quick") == 0)
-            quick = true;
-        else if (std::strcmp(argv[a], "--part") == 0 && a + 1 < argc)
-            only = argv[++a];
-        else {
-            std::fprintf(stderr, "usage: engine_bench [--quick] [--part NAME]\n");
-            return 2;
-        }
-    }
+void run_parts(bool quick, const char* only) {
     const std::uint64_t events = quick ? 200'000 : 2'000'000;
     const int repeats = quick ? 3 : 5;
     const double warmup = quick ? 50.0 : 300.0;
@@ -207,5 +219,30 @@ int main(int argc, char** argv) {
         report_scaling(events, quick ? 500.0 : 2000.0, "clustered_", 0.40);
     if (wanted(only, "cells")) report_cell_sizes(events / 2, warmup);
     if (wanted(only, "floors")) report_floors(quick);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    bool quick = false;
+    const char* only = nullptr;
+    for (int a = 1; a < argc; ++a) {
+        if (std::strcmp(argv[a], "--quick") == 0)
+            quick = true;
+        else if (std::strcmp(argv[a], "--part") == 0 && a + 1 < argc && known_part(argv[a + 1]))
+            only = argv[++a];
+        else if (std::strcmp(argv[a], "--set") == 0 && a + 1 < argc)
+            common_sets.emplace_back(argv[++a]);
+        else {
+            print_usage();
+            return 2;
+        }
+    }
+    try {
+        run_parts(quick, only);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "engine_bench: %s\n", e.what());
+        return 2;
+    }
     return 0;
 }
