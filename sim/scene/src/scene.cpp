@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -53,23 +54,26 @@ std::string joined(const std::vector<std::string>& words) {
     return text;
 }
 
+// Every drive's keys, each with the drives that read it.
+std::map<std::string, std::vector<std::string>> drive_keys_and_readers() {
+    std::map<std::string, std::vector<std::string>> readers;
+    for (const DriveInfo* drive : drive_catalog())
+        for (const DriveParameter& p : drive->parameters)
+            readers[std::string(p.key)].emplace_back(drive->name);
+    return readers;
+}
+
 // A key of another drive, unread, is refused by name: with the drives that read it and
 // the keys the chosen one reads.
 void explain_other_drives_keys(SceneReader& r, const DriveInfo& chosen) {
     std::vector<std::string> own;
     for (const DriveParameter& p : chosen.parameters)
         own.emplace_back(p.key);
-    for (const DriveInfo* other : drive_catalog())
-        for (const DriveParameter& p : other->parameters) {
-            const std::string key(p.key);
-            if (reads_key(chosen, key)) continue;
-            std::vector<std::string> readers;
-            for (const DriveInfo* drive : drive_catalog())
-                if (reads_key(*drive, key)) readers.emplace_back(drive->name);
+    for (const auto& [key, readers] : drive_keys_and_readers())
+        if (!reads_key(chosen, key))
             r.explain_if_unread(key, "a key of drive.kind = " + joined(readers) + ", not of " +
                                          std::string(chosen.name) + " (which reads " + joined(own) +
                                          ")");
-        }
 }
 
 // The drive named by drive.kind, with the keys of its row in the engine's catalogue.
