@@ -42,18 +42,6 @@ Species read_species(SceneReader& r, const std::string& table, const Species& fa
     return s;
 }
 
-bool reads_key(const DriveInfo& drive, std::string_view key) {
-    return std::any_of(drive.parameters.begin(), drive.parameters.end(),
-                       [key](const DriveParameter& p) { return p.key == key; });
-}
-
-std::string joined(const std::vector<std::string>& words) {
-    std::string text;
-    for (const std::string& word : words)
-        text += (text.empty() ? "" : ", ") + word;
-    return text;
-}
-
 // Every drive's keys, each with the drives that read it.
 std::map<std::string, std::vector<std::string>> drive_keys_and_readers() {
     std::map<std::string, std::vector<std::string>> readers;
@@ -70,10 +58,10 @@ void explain_other_drives_keys(SceneReader& r, const DriveInfo& chosen) {
     for (const DriveParameter& p : chosen.parameters)
         own.emplace_back(p.key);
     for (const auto& [key, readers] : drive_keys_and_readers())
-        if (!reads_key(chosen, key))
-            r.explain_if_unread(key, "a key of drive.kind = " + joined(readers) + ", not of " +
-                                         std::string(chosen.name) + " (which reads " + joined(own) +
-                                         ")");
+        if (std::find(readers.begin(), readers.end(), chosen.name) == readers.end())
+            r.explain_if_unread(key, "a key of drive.kind = " + comma_list(readers) + ", not of " +
+                                         std::string(chosen.name) + " (which reads " +
+                                         comma_list(own) + ")");
 }
 
 // The drive named by drive.kind, with the keys of its row in the engine's catalogue.

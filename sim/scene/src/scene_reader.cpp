@@ -206,10 +206,7 @@ std::string SceneReader::text(const std::string& key, const std::string& fallbac
     if (allowed.empty()) return value;
     for (const auto& option : allowed)
         if (option == value) return value;
-    std::string list;
-    for (const auto& option : allowed)
-        list += (list.empty() ? "" : ", ") + option;
-    throw error(key, "'" + value + "' is not one of: " + list);
+    throw error(key, "'" + value + "' is not one of: " + comma_list(allowed));
 }
 
 std::vector<double> SceneReader::numbers(const std::string& key, const Range& allowed) {
@@ -230,6 +227,13 @@ std::vector<double> SceneReader::numbers(const std::string& key, const Range& al
         values.push_back(value);
     }
     return values;
+}
+
+std::string comma_list(const std::vector<std::string>& words) {
+    std::string list;
+    for (const std::string& word : words)
+        list += (list.empty() ? "" : ", ") + word;
+    return list;
 }
 
 void SceneReader::skip(const std::string& table) {

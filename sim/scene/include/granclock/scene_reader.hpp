@@ -31,6 +31,9 @@ inline Range unit_interval() {
     return {0.0, 1.0, false, false};
 }
 
+// Words separated by commas, for the lists of what is allowed in error messages.
+std::string comma_list(const std::vector<std::string>& words);
+
 class SceneReader {
   public:
     // Parses the TOML text; `source` names it in errors (a path, or "<embedded>").
