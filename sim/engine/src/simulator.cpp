@@ -292,7 +292,7 @@ struct Simulator::Impl {
         const int first = at[2] < at[first_of_xy] ? 2 : first_of_xy;
         if (at[first] == kNever) return {};
         const bool up = (plan.exit_up >> first) & 1u;
-        return {plan.exit_at[first] - now, crossing_prediction(face_of(first, up))};
+        return {at[first] - now, crossing_prediction(face_of(first, up))};
     }
 
     static double pair_contact(const detail::Motion& a, const detail::Motion& b, double sigma) {
