@@ -81,8 +81,9 @@ void register_analyze(CLI::App& app, Command& chosen) {
     };
     auto flags = std::make_shared<Flags>();
     CLI::App* analyze = app.add_subcommand(
-        "analyze", "The state a run shows (HOM, ASC, OSC, d-OSC, s-HOM) and its period, from "
-                   "its count series (docs/states.md)");
+        "analyze",
+        "The state a run shows (HOM, ASC, OSC, d-OSC, s-HOM, segregated) and its period, from "
+        "its count series (docs/states.md)");
     analyze->add_option("run", flags->run, "run file (.h5)")->required();
     analyze
         ->add_option("--transient", flags->rules.transient,

@@ -81,11 +81,40 @@ TEST_CASE("steady states: HOM, ASC and s-HOM", "[populations]") {
               return std::array{0.5, 0.5};
           })).state == "HOM");
     CHECK(summarize_populations(series([](double) {
-              return std::array{0.93, 1.0};
+              return std::array{0.93, 0.9};
           })).state == "ASC");
     CHECK(summarize_populations(series([](double) {
               return std::array{0.5, 0.9};
           })).state == "s-HOM");
+}
+
+TEST_CASE("ASC is both species on one side, opposite sides are segregated", "[populations]") {
+    // Clustered together, on either side.
+    CHECK(summarize_populations(series([](double) {
+              return std::array{0.1, 0.15};
+          })).state == "ASC");
+    // As asymmetric, but small left and large right (and the mirror image): the
+    // segregation of a start from a corner, not the paper's clustering.
+    const auto apart = summarize_populations(series([](double) { return std::array{0.76, 0.2}; }));
+    CHECK(apart.state == "segregated");
+    CHECK(summarize_populations(series([](double) {
+              return std::array{0.15, 0.85};
+          })).state == "segregated");
+    CHECK(apart.species[kSmall].asymmetry() > 0.2);
+    CHECK(apart.species[kLarge].asymmetry() > 0.2);
+}
+
+TEST_CASE("large spheres that never left their start are no evidence of a state", "[populations]") {
+    // All large spheres right from the first sample to the last (a binomial draw at
+    // fraction 0 never moves one), the small ones leaning left: the corner start kept.
+    const auto frozen = summarize_populations(series([](double) { return std::array{0.76, 0.0}; }));
+    CHECK(frozen.state == "undetermined");
+    CHECK(frozen.reason.find("never left") != std::string::npos);
+    CHECK(frozen.looks_like.empty());
+    // The same small spheres with large ones that cross now and then: a state is called.
+    CHECK(summarize_populations(series([](double) {
+              return std::array{0.76, 0.03};
+          })).state == "segregated");
 }
 
 TEST_CASE("small spheres oscillating over parked large ones are d-OSC", "[populations]") {
@@ -129,8 +158,9 @@ TEST_CASE("a run in which no sphere reaches the hole is 'no exchange', not HOM",
     const auto s = summarize_populations(frozen);
     CHECK(s.state == "no exchange");
     CHECK(s.period == 0);
-    // One sphere through the hole once is an exchange: then the rules decide (HOM here).
-    frozen[100].left[kSmall] = 189, frozen[100].right[kSmall] = 191;
+    // One sphere through the hole once is an exchange: then the rules decide (HOM here;
+    // a large one, since large spheres that never move are no evidence of a state).
+    frozen[100].left[kLarge] = 9, frozen[100].right[kLarge] = 11;
     CHECK(summarize_populations(frozen).state == "HOM");
 }
 

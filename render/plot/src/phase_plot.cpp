@@ -11,7 +11,18 @@ namespace {
 
 using namespace plot;
 
-enum class Shape { Disc, Triangle, Square, Cross, Ring, Dot, Diamond, OpenDisc, OpenTriangle };
+enum class Shape {
+    Disc,
+    Triangle,
+    Square,
+    OpenSquare,
+    Cross,
+    Ring,
+    Dot,
+    Diamond,
+    OpenDisc,
+    OpenTriangle
+};
 
 struct StateStyle {
     std::string state;
@@ -27,6 +38,7 @@ const std::vector<StateStyle>& state_styles() {
         {"d-OSC", Shape::Triangle, 0.95, 0.55, 0.0},
         {"s-HOM", Shape::Square, 0.1, 0.35, 0.85},
         {"ASC", Shape::Cross, 0.1, 0.55, 0.2},
+        {"segregated", Shape::OpenSquare, 0.55, 0.2, 0.7},
         {"HOM", Shape::Ring, 0.15, 0.15, 0.15},
         {"no exchange", Shape::Dot, 0.4, 0.4, 0.4},
         {"OSC-like", Shape::OpenDisc, 0.85, 0.1, 0.1},
@@ -68,8 +80,12 @@ void draw_mark(cairo_t* cr, const Style& style, Point p, const std::string& stat
         cairo_stroke(cr);
         break;
     case Shape::Square:
+    case Shape::OpenSquare:
         cairo_rectangle(cr, p.x - 0.85 * r, p.y - 0.85 * r, 1.7 * r, 1.7 * r);
-        cairo_fill(cr);
+        if (s.shape == Shape::Square)
+            cairo_fill(cr);
+        else
+            cairo_stroke(cr);
         break;
     case Shape::Cross:
         cairo_move_to(cr, p.x - r, p.y - r);

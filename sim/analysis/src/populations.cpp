@@ -45,13 +45,19 @@ int crossings(const std::vector<double>& x, const std::vector<double>& t, std::v
     return count;
 }
 
-// No sphere went through the hole in the whole run (transient included): a frozen
-// packing, or a gas too weakly shaken to reach the hole (e = 0.1, V_b = 0.01). The
-// populations then say nothing about HOM or ASC.
-bool no_exchange(const std::vector<Counts>& series) {
+// Whether species `s`'s counts stay those of the first sample for the whole run
+// (transient included): none of its spheres ever left the compartment it started in.
+bool never_moved(const std::vector<Counts>& series, int s) {
     return std::all_of(series.begin(), series.end(), [&](const Counts& c) {
-        return c.left == series.front().left && c.right == series.front().right;
+        return c.left[s] == series.front().left[s] && c.right[s] == series.front().right[s];
     });
+}
+
+// No sphere went through the hole in the whole run: a frozen packing, or a gas too
+// weakly shaken to reach the hole (e = 0.1, V_b = 0.01). The populations then say
+// nothing about HOM or ASC.
+bool no_exchange(const std::vector<Counts>& series) {
+    return never_moved(series, kSmall) && never_moved(series, kLarge);
 }
 
 OrbitSummary orbit_of(const std::vector<double>& smooth_large_left) {
@@ -93,7 +99,10 @@ void classify(PopulationSummary& s, const StateRules& rules) {
                    "compartment (on their usual side " +
                    std::to_string(static_cast<int>(100 * s.orbit.branch_share)) + "% of the time)";
     } else if (small.asymmetry() > 0.2 && large.asymmetry() > 0.2) {
-        s.state = "ASC";
+        // ASC is both species clustered in one compartment; leaning to opposite sides is
+        // the segregation a start from the corners of the (n_1r, n_2r) square holds.
+        const bool same_side = (small.mean > 0.5) == (large.mean > 0.5);
+        s.state = same_side ? "ASC" : "segregated";
     } else if (small.asymmetry() < 0.1 && small.swing() < 0.3 && large.asymmetry() > 0.25) {
         s.state = "s-HOM";
     } else if (small.asymmetry() < 0.1 && small.swing() < 0.3 && large.asymmetry() < 0.15) {
@@ -175,6 +184,15 @@ PopulationSummary summarize_populations(const std::vector<Counts>& series,
     if (no_exchange(series)) {
         summary.state = "no exchange";
         summary.reason = "no sphere went through the hole in the whole run";
+        return summary;
+    }
+    if (never_moved(series, kLarge)) {
+        // Large spheres held where they were put show the first distribution, not a state.
+        summary.reason = "the large spheres never left the compartments they started in "
+                         "(" +
+                         std::to_string(series.front().left[kLarge]) + " left, " +
+                         std::to_string(series.front().right[kLarge]) +
+                         " right throughout): the start is kept, which is no evidence of a state";
         return summary;
     }
     set_period(summary, upward);

@@ -13,8 +13,8 @@ namespace granclock {
 
 struct StateMark {
     Point at;
-    // OSC, d-OSC, s-HOM, ASC, HOM, no exchange, OSC-like and d-OSC-like (undetermined for
-    // too few periods: open markers), undetermined
+    // OSC, d-OSC, s-HOM, ASC, segregated, HOM, no exchange, OSC-like and d-OSC-like (undetermined
+    // for too few periods: open markers), undetermined
     std::string state;
     double agreement = 1; // share of the replicas in this state: the marker's opacity
 };

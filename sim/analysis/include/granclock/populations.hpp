@@ -1,7 +1,8 @@
 // What state a run's count series shows (the paper's HOM, ASC, OSC, d-OSC, s-HOM;
 // docs/physics.md), from the fractions n_{i,l}(t) after a transient, with the period
-// when it oscillates, how many oscillations it saw, and "no exchange" for a run in
-// which no sphere ever went through the hole.
+// when it oscillates, how many oscillations it saw, "segregated" for the two species
+// held in opposite compartments, and "no exchange" for a run in which no sphere ever
+// went through the hole.
 #pragma once
 
 #include "granclock/simulator.hpp"
@@ -40,13 +41,14 @@ struct StateRules {
 };
 
 struct PopulationSummary {
-    std::string state = "undetermined"; // HOM, ASC, OSC, d-OSC, s-HOM, no exchange, undetermined
-    std::string reason;                 // why it is undetermined, or what decided it
-    std::string looks_like;             // undetermined for too few periods: "OSC" or "d-OSC"
-    double period = 0;                  // of n_{1,l}, in sqrt(r1/g); 0 if not oscillating
-    double period_error = 0;            // standard error of the mean period
-    int oscillations = 0;               // full oscillations of n_{1,l} in the window
-    double from = 0, to = 0;            // the time window analysed
+    // HOM, ASC, OSC, d-OSC, s-HOM, segregated, no exchange or undetermined
+    std::string state = "undetermined";
+    std::string reason;      // why it is undetermined, or what decided it
+    std::string looks_like;  // undetermined for too few periods: "OSC" or "d-OSC"
+    double period = 0;       // of n_{1,l}, in sqrt(r1/g); 0 if not oscillating
+    double period_error = 0; // standard error of the mean period
+    int oscillations = 0;    // full oscillations of n_{1,l} in the window
+    double from = 0, to = 0; // the time window analysed
     std::array<SpeciesSummary, 2> species;
     OrbitSummary orbit;
 };
