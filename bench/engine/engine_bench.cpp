@@ -2,7 +2,7 @@
 // crossings included) per second after a warm-up, the share of each event type, the
 // cost per event against N (box widened to keep the density) and against the cell size,
 // a thermal floor (the case other event-driven codes can run too), and simulated time
-// per second under the zero-amplitude and the sinusoidal floor.
+// per second under the zero-amplitude, sinusoidal and triangle floors.
 //   build/bench/engine/engine_bench [--quick] [--part
 //   default|clustered|thermal|scaling|scaling-clustered|cells|floors] [--set KEY=VALUE]...
 // --set changes a scene key in every scene measured (engine.cell_size=5, say), before
@@ -103,35 +103,56 @@ void report_scene(const char* label, const Scene& scene, double warmup, std::uin
                 static_cast<double>(after.stale - before.stale) / total);
 }
 
-// Simulated time per wall-clock second: medians over `repeats` stretches of `span`.
-double time_per_second(Simulator& sim, double span, int repeats) {
-    std::vector<double> rates;
-    for (int r = 0; r < repeats; ++r) {
-        const double start = cpu_seconds();
-        sim.advance_to(sim.time() + span);
-        rates.push_back(span / (cpu_seconds() - start));
-    }
-    return median(rates);
-}
+// One floor of the floors part: its scene keys, and the floor whose rate it is set beside.
+struct FloorCase {
+    const char* name;
+    std::vector<std::string> sets;
+    int compared_with; // index of the case it is measured against; -1: none
+};
 
-// Each floor at the centre of its window (README): the sinusoid's contacts are searched
-// between the gap's critical points and its resting spheres hop.
+// Each floor at the centre of its window (README), and the triangle floors beside the
+// zero-amplitude one at the same V_b: the sinusoid's contacts are searched between the
+// gap's critical points and its resting spheres hop; the triangle's are searched a
+// linear piece at a time. Simulated time per CPU second, interleaved: every case runs
+// one stretch in turn, `repeats` times, and each gives the median of its stretches.
 void report_floors(bool quick) {
     const double warmup = quick ? 200.0 : 2000.0, span = quick ? 200.0 : 2000.0;
-    double zero_rate = 0;
-    for (const char* drive : {"zero-amplitude", "sinusoidal"}) {
-        const bool sinusoid = std::strcmp(drive, "zero-amplitude") != 0;
-        Scene scene = scene_with({std::string("drive.kind=") + drive});
-        scene.system.drive.vb = sinusoid ? 0.85 : 0.50;
-        if (sinusoid) scene.system.drive.amplitude = 1.0;
-        Simulator sim(scene.system, scene.engine, scene.initial);
-        sim.advance_to(warmup);
-        const double rate = time_per_second(sim, span, 3);
-        if (!sinusoid) zero_rate = rate;
-        const std::string name = sinusoid ? "sinusoidal_A1_vb0.85" : "zero_amplitude_vb0.50";
-        std::printf("time_per_second_%s: %.0f\n", name.c_str(), rate);
-        if (sinusoid)
-            std::printf("time_per_second_ratio_sinusoidal_vs_zero: %.2f\n", rate / zero_rate);
+    const int repeats = 5;
+    const std::vector<FloorCase> cases = {
+        {"zero_amplitude_vb0.50", {"drive.vb=0.50"}, -1},
+        {"sinusoidal_A1_vb0.85",
+         {"drive.kind=sinusoidal", "drive.amplitude=1", "drive.vb=0.85"},
+         0},
+        {"zero_amplitude_vb0.72", {"drive.vb=0.72"}, -1},
+        {"triangle_A1_vb0.72", {"drive.kind=triangle", "drive.amplitude=1", "drive.vb=0.72"}, 2},
+        {"triangle_A0.1_vb0.72",
+         {"drive.kind=triangle", "drive.amplitude=0.1", "drive.vb=0.72"},
+         2},
+        {"triangle_A0_vb0.72", {"drive.kind=triangle", "drive.amplitude=0", "drive.vb=0.72"}, 2},
+    };
+    std::vector<Simulator> sims;
+    for (const FloorCase& c : cases) {
+        const Scene scene = scene_with(c.sets);
+        sims.emplace_back(scene.system, scene.engine, scene.initial);
+        sims.back().advance_to(warmup);
+    }
+    std::vector<std::vector<double>> rates(cases.size());
+    for (int r = 0; r < repeats; ++r)
+        for (std::size_t k = 0; k < cases.size(); ++k) {
+            const double start = cpu_seconds();
+            sims[k].advance_to(sims[k].time() + span);
+            rates[k].push_back(span / (cpu_seconds() - start));
+        }
+    std::vector<double> medians;
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        medians.push_back(median(rates[k]));
+        std::printf("time_per_second_%s: %.0f\n", cases[k].name, medians[k]);
+    }
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        const int base = cases[k].compared_with;
+        if (base >= 0)
+            std::printf("time_per_second_ratio_%s_vs_%s: %.2f\n", cases[k].name, cases[base].name,
+                        medians[k] / medians[static_cast<std::size_t>(base)]);
     }
 }
 

@@ -2,6 +2,7 @@ granclock_add_test(test_engine
   SOURCES test_polynomial.cpp test_collisions.cpp test_single_ball.cpp test_invariants.cpp
           test_statistics.cpp test_reproducibility.cpp test_populations.cpp
           test_period.cpp test_calendar.cpp test_slot_lists.cpp test_sinusoidal_floor.cpp
+          test_triangle_floor.cpp
           test_hole_flux.cpp
   LIBS granclock_engine granclock_scene granclock_analysis
   LABELS unit)

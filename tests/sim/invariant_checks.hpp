@@ -66,8 +66,26 @@ inline double dot(const std::array<double, 3>& a, const std::array<double, 3>& b
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+// The floor's rule v' = (1 + e) u - e v at the floor's speed u: v_b (zero-amplitude and
+// saw-tooth floors) or -v_b as well (the triangle floor, and its limit of vanishing
+// amplitude, in which a hit on the falling floor may be followed at once by one on the
+// rising floor). The smallest departure from the rules the floor allows.
+inline double floor_rule_departure(const System& system, double e, double v, double v_after) {
+    const double u = system.drive.floor_speed();
+    const auto bounce = [](double coefficient, double floor_speed, double speed) {
+        return speed < floor_speed ? (1 + coefficient) * floor_speed - coefficient * speed : speed;
+    };
+    double worst = std::abs(v_after - bounce(e, u, v));
+    if (system.drive.kind != DriveKind::Triangle) return worst;
+    const double falling = bounce(e, -u, v);
+    const double follow_up = system.restitution.contact_duration > 0 ? 1 : system.restitution.wall;
+    for (const double candidate : {falling, bounce(follow_up, u, falling)})
+        worst = std::min(worst, std::abs(v_after - candidate));
+    return worst;
+}
+
 // A Simulator::CollisionObserver, with a LawChecker as its user data. The floor's rule
-// is the moving floor's at v_b (every drive but the thermal and sinusoidal ones).
+// is the moving floor's (every drive but the thermal and sinusoidal ones).
 inline void check_law(const Simulator::CollisionRecord& c, void* user) {
     auto& k = *static_cast<LawChecker*>(user);
     const auto& species = k.system->species;
@@ -96,9 +114,8 @@ inline void check_law(const Simulator::CollisionRecord& c, void* user) {
     const double vn = dot(c.va_before, c.normal), vn_after = dot(c.va_after, c.normal);
     if (c.type == EventType::Floor) {
         ++k.floors;
-        const double vb = k.system->drive.floor_speed();
-        k.worst_normal = std::max(
-            k.worst_normal, std::abs(vn_after - ((1 + c.restitution) * vb - c.restitution * vn)));
+        k.worst_normal =
+            std::max(k.worst_normal, floor_rule_departure(*k.system, c.restitution, vn, vn_after));
     } else {
         ++k.walls;
         k.worst_normal = std::max(k.worst_normal, std::abs(vn_after + c.restitution * vn));

@@ -33,7 +33,7 @@ TEST_CASE("no overlap, no escape, no crossing outside the hole over a long drive
     // The sinusoid's mean kick is weaker: at the same V_b it would hardly reach the hole.
     for (const auto& [drive, vb] :
          {std::pair{"zero-amplitude", "0.5"}, std::pair{"saw-tooth", "0.5"},
-          std::pair{"sinusoidal", "1.0"}}) {
+          std::pair{"sinusoidal", "1.0"}, std::pair{"triangle", "0.7"}}) {
         SceneReader reader(default_scene_text(), "<embedded>",
                            {std::string("drive.kind=") + drive, "drive.amplitude=0.5",
                             std::string("drive.vb=") + vb, "initial.seed=7"});
@@ -60,6 +60,8 @@ TEST_CASE("the engine's own invariants hold every 500 events on every floor and 
         {"drive.kind=thermal", "drive.temperature=25", "small.count=300", "large.count=100"},
         {"drive.kind=saw-tooth", "drive.amplitude=0.5", "drive.vb=0.5"},
         {"drive.kind=sinusoidal", "drive.amplitude=0.5", "drive.vb=1.0"},
+        {"drive.kind=triangle", "drive.amplitude=1.0", "drive.vb=0.7"},
+        {"drive.kind=triangle", "drive.amplitude=0", "drive.vb=0.7"},
     };
     for (const auto& sets : cases) {
         SceneReader reader(default_scene_text(), "<embedded>", sets);

@@ -17,13 +17,15 @@ inline System plain_system(double e_particle, double e_wall, double vb = 0.0) {
     return s;
 }
 
-// One small sphere at `x` with velocity `v`.
-inline Simulator one_ball(const System& system, std::array<double, 3> x, std::array<double, 3> v) {
+// One small sphere at `x` with velocity `v`; `seed` seeds the engine's random numbers
+// (the drives that draw them).
+inline Simulator one_ball(const System& system, std::array<double, 3> x, std::array<double, 3> v,
+                          std::uint64_t seed = 1) {
     System s = system;
     s.species[kSmall].count = 1;
     s.species[kLarge].count = 0;
     return Simulator::from_particles(s, EngineOptions{}, {kSmall}, {x[0], x[1], x[2]},
-                                     {v[0], v[1], v[2]});
+                                     {v[0], v[1], v[2]}, seed);
 }
 
 // A free flight under gravity g that reaches centre `at` with velocity `v_at` after

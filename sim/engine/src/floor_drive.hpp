@@ -71,5 +71,6 @@ extern const DriveInfo kZeroAmplitudeDrive;
 extern const DriveInfo kSawToothDrive;
 extern const DriveInfo kThermalDrive;
 extern const DriveInfo kSinusoidalDrive;
+extern const DriveInfo kTriangleDrive;
 
 } // namespace granclock::detail

@@ -6,11 +6,9 @@
 namespace granclock {
 namespace {
 
-constexpr std::array<const DriveInfo*, 4> kDrives{
-    &detail::kZeroAmplitudeDrive,
-    &detail::kSawToothDrive,
-    &detail::kThermalDrive,
-    &detail::kSinusoidalDrive,
+constexpr std::array<const DriveInfo*, 5> kDrives{
+    &detail::kZeroAmplitudeDrive, &detail::kSawToothDrive, &detail::kThermalDrive,
+    &detail::kSinusoidalDrive,    &detail::kTriangleDrive,
 };
 
 } // namespace

@@ -43,17 +43,18 @@ enum class DriveKind {
     SawTooth,      // floor rises at v_b from 0 to A, then drops back at once
     Thermal,       // floor at z = 0 re-emits from a wall Maxwellian at temperature T
     Sinusoidal,    // floor at A (1 - cos omega t), peak speed A omega = v_b
+    Triangle,      // floor rises at v_b from 0 to A, then falls back at v_b
 };
 
 struct Drive {
     DriveKind kind = DriveKind::ZeroAmplitude;
     double vb = 0.72;         // paper's V_b in units of sqrt(4 g r1)
-    double amplitude = 0.0;   // amplitude A (SawTooth: the stroke; Sinusoidal: half of it)
+    double amplitude = 0.0;   // amplitude A (SawTooth, Triangle: the stroke; Sinusoidal: half)
     double temperature = 1.0; // wall temperature k_B T in m1 g r1 (Thermal only)
     double frequency = 0.0;   // cycles per unit time (Sinusoidal only); 0: set by vb
 
-    double floor_speed() const { return 2.0 * vb; } // v_b in simulation units
-    double period() const { return amplitude / floor_speed(); }
+    double floor_speed() const { return 2.0 * vb; }             // v_b in simulation units
+    double period() const { return amplitude / floor_speed(); } // of the SawTooth
 };
 
 struct Restitution {
