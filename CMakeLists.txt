@@ -18,6 +18,12 @@ option(GRANCLOCK_BENCH "Build the benchmarks" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GranclockWarnings)
 
+# A trajectory must not depend on the target CPU: with -march=native (or any x86-64-v3)
+# the compiler would fuse a * b + c into one FMA, rounded once instead of twice, and the
+# run would drift from the same scene built without it. No contraction, in every target
+# (docs/engine.md, "Determinism").
+add_compile_options(-ffp-contract=off)
+
 if(GRANCLOCK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -6,14 +6,16 @@ target_link_libraries(granclock_catch_main PUBLIC Catch2::Catch2)
 
 # granclock_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [PROPERTIES ...]): one Catch2
 # executable, each TEST_CASE registered with ctest (with these further test properties).
-# Label "unit" tests also run under the sanitizers.
+# Label "unit" tests also run under the sanitizers. An entry whose name matches no test
+# case fails (--warn NoTests) rather than passing with nothing run: ctest splits names at
+# ';', so a name holding one would otherwise pass as two empty halves.
 function(granclock_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE granclock_catch_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE GRANCLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   granclock_warnings(${name})
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests
                        PROPERTIES LABELS "${T_LABELS}" ${T_PROPERTIES})
 endfunction()
 

@@ -150,7 +150,7 @@ TEST_CASE("a file size limit stops the run at a complete checkpoint that resumes
     require_same_run(whole, cut);
 }
 
-TEST_CASE("a full disk stops the run at a complete checkpoint; none leaves nothing", "[cli]") {
+TEST_CASE("a full disk stops the run at a complete checkpoint, and none leaves nothing", "[cli]") {
     const SmallDisk disk("disk", "512k");
     if (!disk.mounted()) {
         WARN("not run: mounting a small tmpfs needs root");

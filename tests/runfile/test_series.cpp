@@ -212,7 +212,7 @@ TEST_CASE("resuming a finished run keeps the finished file until the resumed one
     CHECK(times.back() == 11.5);
 }
 
-TEST_CASE("passages through the hole come back bit for bit; resume drops the later ones",
+TEST_CASE("passages through the hole come back bit for bit, and resume drops the later ones",
           "[runfile]") {
     const test::ScratchFolder folder;
     const std::string path = folder.file("run.h5");

@@ -94,7 +94,7 @@ TEST_CASE("bad scenes are refused with the file, the key and what is allowed", "
     require_refused("name = \"x\"\n[drive\n", "test.toml:2", "not valid TOML");
 }
 
-TEST_CASE("command-line overrides (--set) reach any key; unknown ones are refused", "[scene]") {
+TEST_CASE("command-line overrides (--set) reach any key, and unknown ones are refused", "[scene]") {
     const Scene s = read(default_scene_text(), {"drive.vb=0.88", "large.count=40", "name=other"});
     CHECK(s.system.drive.vb == 0.88);
     CHECK(s.system.species[kLarge].count == 40);
@@ -103,8 +103,8 @@ TEST_CASE("command-line overrides (--set) reach any key; unknown ones are refuse
     CHECK_THROWS_WITH(read(default_scene_text(), {"novalue"}), Contains("key=value"));
 }
 
-TEST_CASE("the default scene takes another drive by --set; another drive's key is refused by "
-          "name",
+TEST_CASE("the default scene takes another drive by --set, and another drive's key is refused "
+          "by name",
           "[scene]") {
     const Scene thermal =
         read(default_scene_text(), {"drive.kind=thermal", "drive.temperature=25"});

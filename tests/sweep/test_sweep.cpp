@@ -66,7 +66,7 @@ TEST_CASE("a range with step or count gives its values, end included", "[sweep]"
     CHECK(values_of(count, "drive.vb") == std::vector<double>{0.3, 0.5, 0.7, 0.9});
 }
 
-TEST_CASE("axes multiply; replicas share their grid point", "[sweep]") {
+TEST_CASE("axes multiply, and replicas share their grid point", "[sweep]") {
     const Sweep sweep = read_sweep(sweep_file(R"(folder = "somewhere"
 [axes]
 "drive.vb" = [0.4, 0.5, 0.6]

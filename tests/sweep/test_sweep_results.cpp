@@ -69,7 +69,7 @@ TEST_CASE("undetermined replicas that mostly look like one state say so", "[swee
               .looks_like.empty()); // one of three is no majority
 }
 
-TEST_CASE("a tie or no vote is undetermined; failed replicas do not vote", "[sweep]") {
+TEST_CASE("a tie or no vote is undetermined, and failed replicas do not vote", "[sweep]") {
     CHECK(combined({"OSC", "HOM", "OSC", "HOM"}).state == "undetermined");
     const CellResult failed = combined({"failed", "d-OSC", "failed", "failed"});
     CHECK(failed.state == "d-OSC");

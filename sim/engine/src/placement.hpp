@@ -15,8 +15,9 @@ struct ParticleSet {
     std::vector<double> velocity; // 3N
 };
 
-// Uniform in [0, 1) from 53 random bits: the same on every platform, unlike
-// std::uniform_real_distribution, so that a seed gives the same run everywhere.
+// Uniform in [0, 1) from 53 random bits: the same with every standard library, unlike
+// std::uniform_real_distribution, so that a seed gives the same draws in every build
+// (docs/engine.md, "Determinism", says which builds give the same run).
 inline double uniform01(std::mt19937_64& rng) {
     return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
