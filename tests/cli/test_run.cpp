@@ -199,3 +199,38 @@ TEST_CASE("output intervals do not change the trajectory", "[cli]") {
         CHECK(a.checkpoint().stats.total() == b.checkpoint().stats.total());
     }
 }
+
+TEST_CASE("a second run onto the same --out is refused and removes nothing of the first", "[cli]") {
+    // The first run is long enough never to finish here: it is stopped by SIGINT once the
+    // second has been refused, so nothing depends on how fast either runs.
+    const std::string out = in_scratch("same-out.h5");
+    const pid_t first = fork();
+    REQUIRE(first >= 0);
+    if (first == 0) {
+        const std::string command = std::string("exec '") + GRANCLOCK_EXE + "' run '" + ci_scene() +
+                                    "' --quiet --set output.duration=10000000" +
+                                    " --set output.checkpoint_interval=50 --out '" + out +
+                                    "' >/dev/null 2>&1";
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    const std::string partial = out + ".partial";
+    for (int k = 0; k < 3000 && !std::filesystem::exists(partial); ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    REQUIRE(std::filesystem::exists(partial));
+
+    const Result second = run_granclock("run --quiet '" + ci_scene() + "' --out '" + out + "'");
+    CHECK(second.exit_code == 2);
+    CHECK(second.err.find("another granclock process is writing it") != std::string::npos);
+    CHECK(std::count(second.err.begin(), second.err.end(), '\n') == 1);
+    CHECK(std::filesystem::exists(partial)); // the first run's file, untouched
+
+    kill(first, SIGINT);
+    int status = 0;
+    waitpid(first, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1); // stopped at a boundary, resumable
+    const RunReader kept(out);       // opens the .partial
+    CHECK(kept.has_checkpoint());
+    CHECK_FALSE(std::filesystem::exists(out + ".lock")); // given up with the run
+}

@@ -73,13 +73,18 @@ TEST_CASE("a run stopped on request resumes to the uninterrupted run, bit for bi
     Run whole = Run::create(header_for(outputs), scratch.file("whole.h5"));
     REQUIRE(run_to_end(whole).kind == RunOutcome::Kind::Finished);
 
-    Run stopped = Run::create(header_for(outputs), scratch.file("stopped.h5"));
-    const RunOutcome first = stopped.execute([&] { return stopped.simulator().time() > 45; },
-                                             {}); // asked between boundaries
-    REQUIRE(first.kind == RunOutcome::Kind::Stopped);
-    CHECK(first.time == 60); // the next boundary of the grid of 20
-    CHECK(first.checkpoint_time == 60);
-    CHECK_FALSE(std::filesystem::exists(scratch.file("stopped.h5")));
+    {
+        // Gone before the resume: a run holds its file (OutputLock) as long as it lives.
+        Run stopped = Run::create(header_for(outputs), scratch.file("stopped.h5"));
+        const RunOutcome first = stopped.execute([&] { return stopped.simulator().time() > 45; },
+                                                 {}); // asked between boundaries
+        REQUIRE(first.kind == RunOutcome::Kind::Stopped);
+        CHECK(first.time == 60); // the next boundary of the grid of 20
+        CHECK(first.checkpoint_time == 60);
+        CHECK_FALSE(std::filesystem::exists(scratch.file("stopped.h5")));
+        CHECK_THROWS_WITH(Run::resume(scratch.file("stopped.h5")),
+                          Catch::Contains("another granclock process is writing it"));
+    }
 
     Run resumed = Run::resume(scratch.file("stopped.h5"));
     CHECK(resumed.resumed());

@@ -4,7 +4,15 @@
 
 #include "granclock/errors.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <utility>
 
 namespace granclock {
 namespace fs = std::filesystem;
@@ -53,6 +61,49 @@ void write_atomically(const std::string& final_path,
         discard_file(partial);
         throw;
     }
+}
+
+namespace {
+
+// Whether the open `descriptor` is still the file at `path`: a holder that gave up its
+// lock removed the file first, so a lock taken on a removed file is no lock.
+bool still_at(int descriptor, const std::string& path) {
+    struct stat open_file {
+    }, named{};
+    return fstat(descriptor, &open_file) == 0 && stat(path.c_str(), &named) == 0 &&
+           open_file.st_dev == named.st_dev && open_file.st_ino == named.st_ino;
+}
+
+} // namespace
+
+OutputLock::OutputLock(const std::string& final_path) : lock_file_(final_path + ".lock") {
+    make_parent_folders(final_path);
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        descriptor_ = open(lock_file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (descriptor_ < 0)
+            throw RunError(lock_file_ + ": cannot make the lock file (" + std::strerror(errno) +
+                           ")");
+        if (flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
+            close(descriptor_);
+            descriptor_ = -1;
+            throw InputError(final_path +
+                             ": another granclock process is writing it now; wait for it to "
+                             "finish, or write this one elsewhere with --out");
+        }
+        if (still_at(descriptor_, lock_file_)) return;
+        close(descriptor_); // its holder removed it as we opened it: take the new one
+        descriptor_ = -1;
+    }
+    throw RunError(lock_file_ + ": the lock file keeps being replaced; is another writer looping?");
+}
+
+OutputLock::OutputLock(OutputLock&& other) noexcept
+    : lock_file_(std::move(other.lock_file_)), descriptor_(std::exchange(other.descriptor_, -1)) {}
+
+OutputLock::~OutputLock() {
+    if (descriptor_ < 0) return;
+    unlink(lock_file_.c_str()); // before the lock goes, so no one locks a removed file
+    close(descriptor_);
 }
 
 } // namespace granclock

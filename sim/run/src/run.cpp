@@ -108,6 +108,9 @@ void check_disk_space(const Scene& scene, const std::string& path) {
 } // namespace
 
 struct Run::Impl {
+    explicit Impl(const std::string& final_path) : lock(final_path) {}
+    // Held from before the run touches its files until it is done with them.
+    OutputLock lock;
     RunHeader header;
     std::string path;
     bool resumed = false;
@@ -150,7 +153,7 @@ Run& Run::operator=(Run&&) noexcept = default;
 Run::~Run() = default;
 
 Run Run::create(RunHeader header, const std::string& path) {
-    auto impl = std::make_unique<Impl>();
+    auto impl = std::make_unique<Impl>(path);
     const Scene& scene = header.scene;
     impl->sim.emplace(scene.system, scene.engine, scene.initial);
     header.species = impl->sim->species();
@@ -163,7 +166,7 @@ Run Run::create(RunHeader header, const std::string& path) {
 }
 
 Run Run::resume(const std::string& path) {
-    auto impl = std::make_unique<Impl>();
+    auto impl = std::make_unique<Impl>(path);
     EngineState state;
     {
         // Closed before the writer reopens the same file for writing.

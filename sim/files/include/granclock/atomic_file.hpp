@@ -30,4 +30,22 @@ void discard_file(const std::string& partial) noexcept;
 void write_atomically(const std::string& final_path,
                       const std::function<void(const std::string& partial)>& fill);
 
+// One writer of `final_path` at a time: an advisory lock (flock) on `final_path + ".lock"`,
+// taken before the writer touches its final or partial file, given up (and the lock file
+// removed) when it is destroyed. A second writer of the same path is refused with an
+// InputError that names it, having touched nothing; two runs onto one --out would
+// otherwise each remove or overwrite the other's partial file.
+class OutputLock {
+  public:
+    explicit OutputLock(const std::string& final_path);
+    OutputLock(OutputLock&& other) noexcept;
+    OutputLock& operator=(OutputLock&&) = delete;
+    OutputLock(const OutputLock&) = delete;
+    ~OutputLock();
+
+  private:
+    std::string lock_file_;
+    int descriptor_ = -1;
+};
+
 } // namespace granclock
