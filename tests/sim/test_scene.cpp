@@ -111,9 +111,10 @@ TEST_CASE("the default scene takes another drive by --set, and another drive's k
     CHECK(thermal.system.drive.kind == DriveKind::Thermal);
     CHECK(thermal.system.drive.temperature == 25.0);
     CHECK(read(default_scene_text()).system.drive.vb == 0.72); // the paper's Fig. 2(a2)
-    require_refused("[drive]\nkind = \"thermal\"\nvb = 0.5\n", "drive.vb",
-                    "a key of drive.kind = zero-amplitude, saw-tooth, sinusoidal, not of thermal "
-                    "(which reads drive.temperature)");
+    require_refused(
+        "[drive]\nkind = \"thermal\"\nvb = 0.5\n", "drive.vb",
+        "a key of drive.kind = zero-amplitude, saw-tooth, sinusoidal, triangle, not of thermal "
+        "(which reads drive.temperature)");
     require_refused("[drive]\nkind = \"zero-amplitude\"\namplitude = 0.5\n", "drive.amplitude",
                     "not of zero-amplitude (which reads drive.vb)");
 }
