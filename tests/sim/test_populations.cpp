@@ -68,6 +68,8 @@ TEST_CASE("too few oscillations are undetermined, with how many were seen", "[po
     CHECK(s.reason.find("OSC-like") != std::string::npos);
     CHECK(s.looks_like == "OSC");
     CHECK(s.period == Approx(7500).epsilon(0.05));
+    // A movie's caption says as much.
+    CHECK(state_label(s) == "OSC-like (" + std::to_string(s.oscillations) + " of 15 periods)");
     // The same series with a lower bar is OSC.
     CHECK(summarize_populations(series([](double t) {
                                     return std::array{wave(t, 7500, 0), wave(t, 7500, -1.5)};

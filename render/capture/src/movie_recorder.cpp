@@ -64,9 +64,8 @@ void MovieRecorder::add(double time, std::vector<float> positions, std::vector<f
     job.series = series_;
     job.caption = caption_;
     job.caption.time = time;
-    // The state so far, once the series is long enough to tell (docs/states.md).
-    const std::string state = summarize_populations(counts_).state;
-    if (state != "undetermined") job.caption.state = state;
+    // The state so far, as `granclock analyze` would name it (docs/states.md).
+    job.caption.state = state_label(summarize_populations(counts_));
     pipeline_->push(std::move(job));
     while (next_time() <= time)
         ++next_index_;

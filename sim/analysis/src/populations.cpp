@@ -202,4 +202,11 @@ PopulationSummary summarize_populations(const std::vector<Counts>& series,
     return summary;
 }
 
+std::string state_label(const PopulationSummary& summary, const StateRules& rules) {
+    if (!summary.looks_like.empty())
+        return summary.looks_like + "-like (" + std::to_string(summary.oscillations) + " of " +
+               std::to_string(rules.min_periods) + " periods)";
+    return summary.state == "undetermined" ? "" : summary.state;
+}
+
 } // namespace granclock

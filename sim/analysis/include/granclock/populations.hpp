@@ -59,4 +59,8 @@ struct PopulationSummary {
 PopulationSummary summarize_populations(const std::vector<Counts>& series,
                                         const StateRules& rules = {});
 
+// The state as a caption names it: the state, or "OSC-like (8 of 15 periods)" for an
+// oscillation seen too few times to call; empty for any other undetermined run.
+std::string state_label(const PopulationSummary& summary, const StateRules& rules = {});
+
 } // namespace granclock
