@@ -20,11 +20,9 @@ namespace {
 constexpr double kRadius = 1.0;
 
 System sinusoidal_system(double e_wall, double amplitude, double omega) {
-    System s = plain_system(1, e_wall);
-    s.drive.kind = DriveKind::Sinusoidal;
-    s.drive.amplitude = amplitude;
-    s.drive.vb = 0.5 * amplitude * omega; // v_b = 2 V_b = A omega
-    return s;
+    // v_b = 2 V_b = A omega
+    return testing::driven_system(DriveKind::Sinusoidal, e_wall, amplitude,
+                                  0.5 * amplitude * omega);
 }
 
 struct Impact {

@@ -17,6 +17,15 @@ inline System plain_system(double e_particle, double e_wall, double vb = 0.0) {
     return s;
 }
 
+// plain_system with a moving floor of kind `kind`, amplitude A and V_b (floor speed 2 V_b).
+inline System driven_system(DriveKind kind, double e_wall, double amplitude, double vb) {
+    System s = plain_system(1, e_wall);
+    s.drive.kind = kind;
+    s.drive.amplitude = amplitude;
+    s.drive.vb = vb;
+    return s;
+}
+
 // One small sphere at `x` with velocity `v`; `seed` seeds the engine's random numbers
 // (the drives that draw them).
 inline Simulator one_ball(const System& system, std::array<double, 3> x, std::array<double, 3> v,

@@ -14,17 +14,13 @@
 
 using namespace granclock;
 using testing::one_ball;
-using testing::plain_system;
 
 namespace {
 
 constexpr double kRadius = 1.0;
 
 System triangle_system(double e_wall, double amplitude, double vb) {
-    System s = plain_system(1, e_wall);
-    s.drive.kind = DriveKind::Triangle;
-    s.drive.amplitude = amplitude;
-    s.drive.vb = vb;
+    System s = testing::driven_system(DriveKind::Triangle, e_wall, amplitude, vb);
     s.container.height = 1000; // room for an elastic ball the floor heats
     return s;
 }

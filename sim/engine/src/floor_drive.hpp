@@ -61,6 +61,8 @@ inline std::pair<std::string, std::string> no_system_check(const System&) {
 // ceiling; `key` names the scene key that sets the stroke.
 std::pair<std::string, std::string> check_stroke_below_ceiling(const System& s, double stroke,
                                                                std::string_view key);
+// The same for a floor whose stroke is its amplitude (the saw-tooth, the triangle).
+std::pair<std::string, std::string> check_amplitude_below_ceiling(const System& s);
 template <class Floor>
 std::unique_ptr<FloorDrive> make_floor(const System& system) {
     return std::make_unique<Floor>(system);

@@ -22,6 +22,9 @@ std::pair<std::string, std::string> check_stroke_below_ceiling(const System& s, 
                                   " leaves no room below the ceiling; it must be below " +
                                   std::to_string(room)};
 }
+std::pair<std::string, std::string> check_amplitude_below_ceiling(const System& s) {
+    return check_stroke_below_ceiling(s, s.drive.amplitude, "drive.amplitude");
+}
 } // namespace detail
 
 std::span<const DriveInfo* const> drive_catalog() {

@@ -19,14 +19,11 @@ constexpr DriveParameter kParameters[] = {
     {"drive.amplitude", &Drive::amplitude, 0.1, false},
 };
 
-std::pair<std::string, std::string> check_stroke(const System& s) {
-    return check_stroke_below_ceiling(s, s.drive.amplitude, "drive.amplitude");
-}
-
 } // namespace
 
 const DriveInfo kSawToothDrive{
-    DriveKind::SawTooth, "saw-tooth", kParameters, check_stroke, make_floor<SawToothFloor>, nullptr,
+    DriveKind::SawTooth,       "saw-tooth", kParameters, check_amplitude_below_ceiling,
+    make_floor<SawToothFloor>, nullptr,
 };
 
 } // namespace granclock::detail

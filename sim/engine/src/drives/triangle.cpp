@@ -58,14 +58,11 @@ constexpr DriveParameter kParameters[] = {
     {"drive.amplitude", &Drive::amplitude, 0.1, true},
 };
 
-std::pair<std::string, std::string> check_stroke(const System& s) {
-    return check_stroke_below_ceiling(s, s.drive.amplitude, "drive.amplitude");
-}
-
 } // namespace
 
 const DriveInfo kTriangleDrive{
-    DriveKind::Triangle, "triangle", kParameters, check_stroke, make_triangle, nullptr,
+    DriveKind::Triangle,           "triangle",    kParameters,
+    check_amplitude_below_ceiling, make_triangle, nullptr,
 };
 
 } // namespace granclock::detail
