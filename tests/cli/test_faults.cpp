@@ -5,6 +5,7 @@
 #include "granclock/runfile.hpp"
 
 #include <sys/mount.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -73,12 +74,17 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
     const std::string run = ci_run();
     const std::string out = in_scratch("refused.h5");
     std::filesystem::create_directories(in_scratch("a-folder"));
+    const std::string fifo = in_scratch("a-fifo");
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0); // read, it would block until a writer came
     struct Case {
         std::string args;
         std::vector<std::string> named;
     };
     const std::vector<Case> cases = {
         {"run '" + scratch().string() + "'", {"is a folder"}},
+        {"run /dev/zero", {"/dev/zero", "not a regular file"}},
+        {"run '" + fifo + "'", {"a-fifo", "not a regular file"}},
+        {"analyze '" + fifo + "'", {"a-fifo", "not a regular file"}},
         {run_ci("--set 'name=\"../escape\"'", out), {"name", "../escape"}},
         {run_ci("--set 'name=\"\"'", out), {"name", "letters, digits"}},
         {run_ci("--set collisions.particle_restitution=0", out),
