@@ -2,6 +2,7 @@
 #include "analysis_report.hpp"
 #include "commands.hpp"
 #include "flux_report.hpp"
+#include "number_checks.hpp"
 
 #include "granclock/runfile.hpp"
 
@@ -88,7 +89,7 @@ void register_analyze(CLI::App& app, Command& chosen) {
     analyze
         ->add_option("--transient", flags->rules.transient,
                      "share of the run left out at the start")
-        ->check(CLI::Range(0.0, 0.95));
+        ->check(finite_number(0.0, 0.95));
     analyze
         ->add_option("--min-periods", flags->rules.min_periods,
                      "full oscillations needed to call OSC or d-OSC (default 15)")

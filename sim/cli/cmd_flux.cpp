@@ -3,6 +3,7 @@
 // run's V_b), and the one constant that maps the measured rates onto the model's.
 #include "commands.hpp"
 #include "flux_report.hpp"
+#include "number_checks.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
@@ -135,7 +136,7 @@ void register_flux(CLI::App& app, Command& chosen) {
                 "beside the flux model's F_i (docs/flux-model.md)");
     cmd->add_option("run", a->run, "run file (.h5)")->required();
     cmd->add_option("--transient", a->transient, "share of the run left out at the start")
-        ->check(CLI::Range(0.0, 0.95));
+        ->check(finite_number(0.0, 0.95));
     cmd->add_option("--small-bin", a->small_bin, "bin width in N_1")->check(CLI::Range(1, 100000));
     cmd->add_option("--large-bin", a->large_bin, "bin width in N_2")->check(CLI::Range(1, 100000));
     cmd->add_option("--min-time", a->min_exposure,

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "file_names.hpp"
 #include "model_scene.hpp"
+#include "number_checks.hpp"
 
 #include "granclock/flux_io.hpp"
 #include "granclock/scene.hpp"
@@ -210,8 +211,10 @@ void add_common(CLI::App* app, ModelArgs& a, bool scene_required) {
     auto* scene = app->add_option("SCENE", a.scene, "scene file (TOML)");
     if (scene_required) scene->required();
     app->add_option("--set", a.sets, "override a scene key: dotted.key=value (repeatable)");
-    auto* d = app->add_option("--D", a.D, "use this D (v_b follows from it)");
-    auto* vb = app->add_option("--vb", a.vb, "use this V_b (units of sqrt(4 g r1))");
+    auto* d = app->add_option("--D", a.D, "use this D (v_b follows from it)")
+                  ->check(finite_number(0, HUGE_VAL));
+    auto* vb = app->add_option("--vb", a.vb, "use this V_b (units of sqrt(4 g r1))")
+                   ->check(finite_number(0, HUGE_VAL));
     d->excludes(vb);
     app->add_option("--method", a.method, "auto, explicit (dopri5) or stiff (rosenbrock4)")
         ->check(CLI::IsMember(flux::method_names()));

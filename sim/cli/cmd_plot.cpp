@@ -3,6 +3,7 @@
 //   plot --model SCENE --flow F [--counts F] [--orbit F]  Fig. 3 and Fig. 2(b) of the model
 #include "commands.hpp"
 #include "model_scene.hpp"
+#include "number_checks.hpp"
 #include "phase_figure.hpp"
 #include "size_option.hpp"
 
@@ -246,16 +247,20 @@ void register_plot(CLI::App& app, Command& chosen) {
                      "draw the flux model of this scene (TOML) instead of a run");
     plot->add_option("--set", args->sets, "model: override a scene key, e.g. drive.vb=0.8")
         ->type_name("KEY=VALUE");
-    auto* d = plot->add_option("--D", args->D, "model: use this D (v_b follows from it)");
-    plot->add_option("--vb", args->vb, "model: use this V_b (units of sqrt(4 g r1))")->excludes(d);
+    auto* d = plot->add_option("--D", args->D, "model: use this D (v_b follows from it)")
+                  ->check(finite_number(0, HUGE_VAL));
+    plot->add_option("--vb", args->vb, "model: use this V_b (units of sqrt(4 g r1))")
+        ->check(finite_number(0, HUGE_VAL))
+        ->excludes(d);
     plot->add_option("--counts", args->counts, "n_{i,sigma}(t) plot (Fig. 2)");
     plot->add_option("--orbit", args->orbit, "the orbit in the n_1r-n_2r plane (Fig. 4b)");
     plot->add_option("--flow", args->flow, "model: flow diagram (Fig. 3)");
     plot->add_option("--phase-diagram", args->phase_diagram,
                      "sweep results (results.h5): states over phi2 and V_b beside the flux "
                      "model's over phi2 and D, and the periods (Fig. 5)");
-    plot->add_option("--from", args->from, "first time shown (counts, orbit)");
-    plot->add_option("--to", args->to, "last time shown (counts, orbit)");
+    plot->add_option("--from", args->from, "first time shown (counts, orbit)")
+        ->check(finite_number());
+    plot->add_option("--to", args->to, "last time shown (counts, orbit)")->check(finite_number());
     plot->add_option("--size", args->size,
                      "figure size WIDTHxHEIGHT in points (1/72 inch; PNG at 300 dpi); default: "
                      "360x252 counts, 252x252 orbit and flow, 612x540 phase diagram");

@@ -2,6 +2,7 @@
 // the movie of a stored run with the layout of live movies.
 #include "commands.hpp"
 #include "file_names.hpp"
+#include "number_checks.hpp"
 #include "size_option.hpp"
 
 #include "granclock/capture.hpp"
@@ -302,14 +303,17 @@ void register_render(CLI::App& app, Command& chosen) {
                      "N snapshots across one oscillation period, labelled (b1)..(bN)")
         ->check(CLI::Range(1, 26));
     render->add_option("--from", render_args->from, "strip: first time (with --to)")
+        ->check(finite_number())
         ->each([render_args](const std::string&) { render_args->has_from = true; });
     render->add_option("--to", render_args->to, "strip: the span of the N panels ends here")
+        ->check(finite_number())
         ->each([render_args](const std::string&) { render_args->has_to = true; });
     render
         ->add_option("--times", render_args->times,
                      "strip: one panel at each of these times, e.g. --times 0,2000,4000 (for a "
                      "run without a period)")
-        ->delimiter(',');
+        ->delimiter(',')
+        ->check(finite_number());
     render->add_option("--out", render_args->out, "PNG file to write (--still, --strip)");
     MovieOverrides& movie = render_args->movie;
     render->add_option("--movie", movie.file,
@@ -340,7 +344,7 @@ void register_render(CLI::App& app, Command& chosen) {
         ->check(CLI::Range(0, 254));
     check->add_option("--min-psnr", check_args->min_psnr, "also require this PSNR (dB); 0: off")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 200.0));
+        ->check(finite_number(0.0, 200.0));
     check->add_option("--diff", check_args->difference,
                       "difference image on failure (default: REFERENCE.diff.png)");
     check->callback([&chosen, check_args] {

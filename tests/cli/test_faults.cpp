@@ -107,6 +107,11 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
          {"--tolerance", "0 to 254"}},
         {"model field '" + ci_scene() + "' --out x.csv", {"x.csv", ".h5"}},
         {"rnu", {"rnu", "--help"}},
+        // NaN passed CLI11's Range checks, as every comparison with it is false.
+        {"analyze '" + run + "' --transient nan", {"--transient", "nan", "finite number"}},
+        {"check-frame '" + run + "' --frame 1 --reference x.png --min-psnr nan",
+         {"--min-psnr", "finite number"}},
+        {"plot '" + run + "' --counts x.png --from nan", {"--from", "finite number"}},
     };
     for (const Case& c : cases) {
         INFO(c.args);
