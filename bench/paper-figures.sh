@@ -64,13 +64,10 @@ for file in "$out"/*.h5 "$out"/long/*.h5; do
 done >"$out/table.txt"
 # The README's table: a row for each figure, a column for each drive.
 pattern='(?P<row>fig[^-]+(-psi3)?-vb[0-9.]+)-(?P<col>.+)\.h5'
+columns=zero-amplitude,saw-tooth-A1,sinusoidal-A1,triangle-A1,triangle-A0.1,triangle-A0
+columns=$columns,zero-amplitude-vb-over-sqrt2
 for dir in "$out" "$out/long"; do
-    files=""
-    for drive in zero-amplitude saw-tooth-A1 sinusoidal-A1 triangle-A1 triangle-A0.1 triangle-A0 \
-        zero-amplitude-vb-over-sqrt2; do
-        files="$files $(ls "$dir"/*-"$drive".h5 2>/dev/null || true)"
-    done
-    # shellcheck disable=SC2086 # the run files, one word each
-    python3 bench/state-table.py "$granclock" "$pattern" $files >"$dir/table.md"
+    python3 bench/state-table.py "$granclock" "$pattern" --columns "$columns" "$dir"/*.h5 \
+        >"$dir/table.md"
 done
 echo "wrote $out/table.txt, $out/table.md and $out/long/table.md"

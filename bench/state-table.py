@@ -4,9 +4,10 @@
 Each run file's name gives its row and its column, through a regular expression with the
 named groups `row` and `col`; each cell is what `granclock analyze --json` says of that
 run, in words: the state, and for an oscillation its period with its standard error and
-the full oscillations it was measured over. Rows are sorted by number, columns come in
-the order of the runs given. So the tables in the README are what the program prints,
-and are made again by one command:
+the full oscillations it was measured over. Rows are sorted by number; columns come in
+the order --columns gives (those not named are left out), else in the order of the runs.
+So the tables in the README are what the program prints, and are made again by one
+command:
 
     bench/state-table.py build/granclock 'triangle-A(?P<col>[0-9.]+)-vb(?P<row>[0-9.]+)\\.h5' \\
         out/window/triangle-*.h5
@@ -49,7 +50,9 @@ def main():
     parser.add_argument("pattern", help="regular expression with groups 'row' and 'col'")
     parser.add_argument("runs", nargs="+", help="run files (.h5)")
     parser.add_argument("--min-periods", type=int, default=15)
+    parser.add_argument("--columns", help="the columns to show, in order, comma-separated")
     args = parser.parse_args()
+    wanted = args.columns.split(",") if args.columns else None
 
     cells, rows, cols = {}, set(), []
     for run in args.runs:
@@ -60,6 +63,8 @@ def main():
             [args.granclock, "analyze", run, "--json", "--min-periods", str(args.min_periods)],
             check=True, capture_output=True, text=True).stdout
         row, col = match["row"], match["col"]
+        if wanted and col not in wanted:
+            continue
         cells[row, col] = describe(json.loads(out), args.min_periods)
         rows.add(row)
         if col not in cols:
@@ -73,7 +78,9 @@ def main():
         except ValueError:
             return (1, value)
 
-    rows = sorted(rows, key=number_or_text)  # columns stay in the order the runs came
+    rows = sorted(rows, key=number_or_text)
+    if wanted:
+        cols = [c for c in wanted if c in cols]
     print("| | " + " | ".join(cols) + " |")
     print("|---" * (len(cols) + 1) + "|")
     for row in rows:

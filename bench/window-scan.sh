@@ -56,13 +56,10 @@ for run in "$out"/*.h5 "$out"/long/*.h5; do
 done >"$out/table.txt"
 # The README's tables: one column a drive, as analyze names each run's state.
 pattern='(?P<col>[a-z-]+-A[0-9.]+)-vb(?P<row>[0-9.]+)\.h5'
+columns=zero-amplitude-A0,saw-tooth-A1,saw-tooth-A5,sinusoidal-A0.1,sinusoidal-A1
+columns=$columns,triangle-A1,triangle-A0.3,triangle-A0.1,triangle-A0
 for dir in "$out" "$out/long"; do
-    runs=""
-    for drive in zero-amplitude-A0 saw-tooth-A1 saw-tooth-A5 sinusoidal-A0.1 sinusoidal-A1 \
-        triangle-A1 triangle-A0.3 triangle-A0.1 triangle-A0; do
-        runs="$runs $(ls "$dir/$drive"-vb*.h5 2>/dev/null || true)"
-    done
-    # shellcheck disable=SC2086 # the run files, one word each
-    python3 bench/state-table.py "$granclock" "$pattern" $runs >"$dir/table.md"
+    python3 bench/state-table.py "$granclock" "$pattern" --columns "$columns" "$dir"/*.h5 \
+        >"$dir/table.md"
 done
 echo "wrote $out/table.txt, $out/table.md and $out/long/table.md"
