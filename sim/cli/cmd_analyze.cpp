@@ -2,7 +2,7 @@
 #include "analysis_report.hpp"
 #include "commands.hpp"
 #include "flux_report.hpp"
-#include "number_checks.hpp"
+#include "option_checks.hpp"
 
 #include "granclock/runfile.hpp"
 

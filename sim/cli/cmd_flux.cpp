@@ -3,7 +3,7 @@
 // run's V_b), and the one constant that maps the measured rates onto the model's.
 #include "commands.hpp"
 #include "flux_report.hpp"
-#include "number_checks.hpp"
+#include "option_checks.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"

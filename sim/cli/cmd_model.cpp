@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "file_names.hpp"
 #include "model_scene.hpp"
-#include "number_checks.hpp"
+#include "option_checks.hpp"
 
 #include "granclock/flux_io.hpp"
 #include "granclock/scene.hpp"
@@ -210,7 +210,8 @@ int field_command(const ModelArgs& a) {
 void add_common(CLI::App* app, ModelArgs& a, bool scene_required) {
     auto* scene = app->add_option("SCENE", a.scene, "scene file (TOML)");
     if (scene_required) scene->required();
-    app->add_option("--set", a.sets, "override a scene key: dotted.key=value (repeatable)");
+    app->add_option("--set", a.sets, "override a scene key: dotted.key=value (repeatable)")
+        ->check(one_line());
     auto* d = app->add_option("--D", a.D, "use this D (v_b follows from it)")
                   ->check(finite_number(0, HUGE_VAL));
     auto* vb = app->add_option("--vb", a.vb, "use this V_b (units of sqrt(4 g r1))")

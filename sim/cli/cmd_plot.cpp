@@ -3,7 +3,7 @@
 //   plot --model SCENE --flow F [--counts F] [--orbit F]  Fig. 3 and Fig. 2(b) of the model
 #include "commands.hpp"
 #include "model_scene.hpp"
-#include "number_checks.hpp"
+#include "option_checks.hpp"
 #include "phase_figure.hpp"
 #include "size_option.hpp"
 
@@ -246,7 +246,8 @@ void register_plot(CLI::App& app, Command& chosen) {
     plot->add_option("--model", args->model_scene,
                      "draw the flux model of this scene (TOML) instead of a run");
     plot->add_option("--set", args->sets, "model: override a scene key, e.g. drive.vb=0.8")
-        ->type_name("KEY=VALUE");
+        ->type_name("KEY=VALUE")
+        ->check(one_line());
     auto* d = plot->add_option("--D", args->D, "model: use this D (v_b follows from it)")
                   ->check(finite_number(0, HUGE_VAL));
     plot->add_option("--vb", args->vb, "model: use this V_b (units of sqrt(4 g r1))")

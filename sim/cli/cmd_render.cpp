@@ -2,7 +2,7 @@
 // the movie of a stored run with the layout of live movies.
 #include "commands.hpp"
 #include "file_names.hpp"
-#include "number_checks.hpp"
+#include "option_checks.hpp"
 #include "size_option.hpp"
 
 #include "granclock/capture.hpp"
@@ -60,12 +60,14 @@ struct CheckArgs : DrawArgs {
 void add_draw_options(CLI::App* sub, DrawArgs& args) {
     sub->add_option("run", args.run_file, "run file (.h5) with frames")->required();
     sub->add_option("--size", args.size, "picture size WIDTHxHEIGHT (default: [stills] keys)");
-    sub->add_option("--samples", args.samples, "anti-aliasing samples per pixel: 1, 2, 4, 8 or 16");
+    sub->add_option("--samples", args.samples, "anti-aliasing samples per pixel: 1, 2, 4, 8 or 16")
+        ->check(CLI::IsMember({1, 2, 4, 8, 16}));
     sub->add_option("--camera", args.camera, "camera preset")
         ->check(CLI::IsMember(render::camera_preset_names()));
     sub->add_option("--colour-by", args.colour_by, "sphere colours")
         ->check(CLI::IsMember(render::colour_by_names()));
-    sub->add_option("--set", args.sets, "override a scene key, e.g. colours.small=\"#202020\"");
+    sub->add_option("--set", args.sets, "override a scene key, e.g. colours.small=\"#202020\"")
+        ->check(one_line());
 }
 
 // The run's own render keys with --set applied, then the flags on top.

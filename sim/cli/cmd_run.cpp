@@ -2,6 +2,7 @@
 // The run itself is granclock_run's; this file parses the flags and reports.
 #include "analysis_report.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "run_media.hpp"
 
 #include "granclock/atomic_file.hpp"
@@ -176,10 +177,13 @@ void register_run(CLI::App& app, Command& chosen) {
                "HDF5 run file; docs/scene-keys.md lists the keys.");
     run->add_option("scene", flags->scene, "scene file (TOML)");
     run->add_option("--set", flags->sets, "override a scene key, e.g. --set drive.vb=0.8")
-        ->type_name("KEY=VALUE");
-    run->add_option("--out", flags->out, "run file (default: output.file or out/<name>.h5)");
+        ->type_name("KEY=VALUE")
+        ->check(one_line());
+    run->add_option("--out", flags->out, "run file (default: output.file or out/<name>.h5)")
+        ->check(one_line());
     run->add_option("--resume", flags->resume,
-                    "continue a stopped or killed run from its last checkpoint");
+                    "continue a stopped or killed run from its last checkpoint")
+        ->check(one_line());
     run->add_option("--movie", flags->media.movie_file,
                     "also film the run into this file (.mp4, .webm, .mkv)");
     run->add_option("--codec", flags->media.codec,

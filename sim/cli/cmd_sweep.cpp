@@ -2,6 +2,7 @@
 // (docs/sweeps.md). The sweep's parts are granclock_sweep's; the processes and the job
 // array are in sweep_local.cpp and sweep_slurm.cpp.
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "sweep_commands.hpp"
 
 #include "granclock/errors.hpp"
@@ -94,9 +95,11 @@ void register_sweep(CLI::App& app, Command& chosen) {
     sweep->add_option("--partition", flags->slurm_options.partition, "Slurm partition");
     sweep->add_option("--time", flags->slurm_options.time_limit,
                       "Slurm time limit of each array task, e.g. 02:00:00");
-    sweep->add_option(
-        "--sbatch-option", flags->slurm_options.extra,
-        "a further sbatch option for the job script, e.g. --sbatch-option=--account=phys");
+    sweep
+        ->add_option(
+            "--sbatch-option", flags->slurm_options.extra,
+            "a further sbatch option for the job script, e.g. --sbatch-option=--account=phys")
+        ->check(one_line());
     sweep->add_flag("--status", flags->status,
                     "where the sweep stands (its job array, if submitted); gathers the table of "
                     "the points done");

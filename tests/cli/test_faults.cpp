@@ -112,6 +112,18 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
         {"check-frame '" + run + "' --frame 1 --reference x.png --min-psnr nan",
          {"--min-psnr", "finite number"}},
         {"plot '" + run + "' --counts x.png --from nan", {"--from", "finite number"}},
+        // An empty path was taken as no flag (the default scene ran); a line break cut a
+        // scene key short, or added a line to the job script; a side past INT_MAX wrapped.
+        {"run --out ''", {"--out", "empty value"}},
+        {"run --resume ''", {"--resume", "empty value"}},
+        {"run --set \"$(printf 'drive.vb=0.5\\nsmall.count=3')\"", {"--set", "line break"}},
+        {"sweep '" + std::string(GRANCLOCK_SOURCE_DIR) +
+             "/scenes/ci-sweep.toml' --slurm --dry-run --sbatch-option=\"$(printf -- "
+             "'--x\\n#SBATCH --y')\"",
+         {"--sbatch-option", "line break"}},
+        {"render '" + run + "' --still t=10 --size 4294967360x48 --out x.png",
+         {"--size", "4294967360x48", "1 to 100000"}},
+        {"render '" + run + "' --still t=10 --samples 0 --out x.png", {"--samples", "1,2,4,8,16"}},
     };
     for (const Case& c : cases) {
         INFO(c.args);

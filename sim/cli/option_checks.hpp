@@ -1,6 +1,7 @@
-// Checks for number flags. CLI11's Range lets NaN through (every comparison with NaN is
-// false), so a flag given "nan" would reach the code as NaN; these refuse it, and the
-// infinities, with the value and what is allowed in the message.
+// Checks for flags that CLI11 has none for. Its Range lets NaN through (every comparison
+// with NaN is false), so a number flag given "nan" would reach the code as NaN; an empty
+// path would be taken as no flag at all; and a newline in a value would cut a scene key
+// short or add a line to a job script.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,18 @@ inline CLI::Validator finite_number(double low = -HUGE_VAL, double high = HUGE_V
             return {};
         },
         allowed);
+}
+
+// A non-empty value on one line: a path, a KEY=VALUE, an option for a job script.
+inline CLI::Validator one_line() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            if (text.empty()) return "an empty value; give one";
+            if (text.find_first_of("\n\r") != std::string::npos)
+                return "a value with a line break; give it on one line";
+            return {};
+        },
+        "");
 }
 
 } // namespace granclock::cli
