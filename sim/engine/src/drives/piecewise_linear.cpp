@@ -10,15 +10,19 @@ void PiecewiseLinearFloor::set_origin(double origin) {
     phase_ = std::fmod(origin, period_);
 }
 
+std::size_t PiecewiseLinearFloor::piece_index(double into) const {
+    std::size_t k = 0;
+    while (k + 1 < pieces_.size() && into >= pieces_[k + 1].offset)
+        ++k;
+    return k;
+}
+
 double PiecewiseLinearFloor::speed_at(double now) const {
     const double into = std::fmod(now + phase_, period_);
     // Far below the shortest piece, far above the round-off of a phase (times stay below
     // the rebase interval, so `into` is good to about 1e-14 of a period).
     const double turn = 1e-9 * period_;
-    const std::size_t n = pieces_.size();
-    std::size_t k = 0;
-    while (k + 1 < n && into >= pieces_[k + 1].offset)
-        ++k;
+    const std::size_t n = pieces_.size(), k = piece_index(into);
     const FloorPiece& on = pieces_[k];
     double speed = on.speed;
     if (into - on.offset < turn) speed = std::max(speed, pieces_[(k + n - 1) % n].speed);
@@ -28,9 +32,7 @@ double PiecewiseLinearFloor::speed_at(double now) const {
 
 double PiecewiseLinearFloor::height_at(double now) const {
     const double into = std::fmod(now + phase_, period_);
-    const auto later = std::find_if(pieces_.begin() + 1, pieces_.end(),
-                                    [&](const FloorPiece& p) { return p.offset > into; });
-    const FloorPiece& on = *(later - 1);
+    const FloorPiece& on = pieces_[piece_index(into)];
     return on.base + on.speed * (into - on.offset);
 }
 

@@ -44,6 +44,8 @@ class PiecewiseLinearFloor : public FloorDrive {
     // turn in, finds the gap opening (with the slower speed, a sphere met by the rising
     // floor just before the top would be met again at once, without end).
     double speed_at(double now) const;
+    // The piece that `into` (time into the period) lies on: the last to start by then.
+    std::size_t piece_index(double into) const;
 
     std::vector<FloorPiece> pieces_;
     double period_, stroke_;
