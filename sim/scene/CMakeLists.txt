@@ -3,5 +3,5 @@ add_library(granclock_scene src/scene_reader.cpp src/scene.cpp src/nearest_word.
 target_include_directories(granclock_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The engine's drive catalogue names the [drive] keys each drive reads.
 target_link_libraries(granclock_scene PUBLIC granclock_system granclock_engine
-                                      PRIVATE tomlplusplus::tomlplusplus)
+                                      PRIVATE granclock_files tomlplusplus::tomlplusplus)
 granclock_warnings(granclock_scene)

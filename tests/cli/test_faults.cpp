@@ -85,6 +85,7 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
         {"run /dev/zero", {"/dev/zero", "not a regular file"}},
         {"run '" + fifo + "'", {"a-fifo", "not a regular file"}},
         {"analyze '" + fifo + "'", {"a-fifo", "not a regular file"}},
+        {"sweep '" + fifo + "'", {"a-fifo", "not a regular file"}},
         {run_ci("--set 'name=\"../escape\"'", out), {"name", "../escape"}},
         {run_ci("--set 'name=\"\"'", out), {"name", "letters, digits"}},
         {run_ci("--set collisions.particle_restitution=0", out),

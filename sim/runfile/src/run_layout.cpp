@@ -2,11 +2,11 @@
 
 #include "granclock/drives.hpp"
 #include "granclock/errors.hpp"
+#include "granclock/input_file.hpp"
 #include "granclock/scene_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <utility>
 
 namespace granclock::runfile {
@@ -114,9 +114,7 @@ constexpr FormatVersion kOurs{kFormatMajor, kFormatMinor};
 } // namespace
 
 h5::Group open_run_file(const std::string& path, bool writable) {
-    // Before opening it: a FIFO would block the open until a writer came.
-    if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path))
-        throw InputError(path + ": not a regular file; give a granclock run file (.h5)");
+    require_regular_file(path, "a granclock run file (.h5)");
     if (H5Fis_hdf5(path.c_str()) <= 0)
         throw InputError(path + ": not a granclock run file (not an HDF5 file)");
     h5::Group root = h5::Group::open_file(path, writable);

@@ -1,5 +1,6 @@
 #include "granclock/scene_reader.hpp"
 
+#include "granclock/input_file.hpp"
 #include "granclock/nearest_word.hpp"
 
 #include <toml++/toml.h>
@@ -128,9 +129,7 @@ SceneReader SceneReader::from_file(const std::string& path,
                                    const std::vector<std::string>& overrides) {
     if (std::filesystem::is_directory(path))
         throw InputError(path + ": is a folder; give a scene file (TOML)");
-    // Before opening it: a FIFO or a device such as /dev/zero would be read without end.
-    if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path))
-        throw InputError(path + ": not a regular file; give a scene file (TOML)");
+    require_regular_file(path, "a scene file (TOML)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the scene file");
     std::ostringstream text;

@@ -1,5 +1,6 @@
 #include "granclock/sweep.hpp"
 
+#include "granclock/input_file.hpp"
 #include "granclock/scene.hpp"
 
 #include <toml++/toml.h>
@@ -270,6 +271,7 @@ long total_spheres(const std::string& scene_path) {
 } // namespace
 
 Sweep read_sweep(const std::string& path) {
+    require_regular_file(path, "a sweep file (TOML)");
     const SweepFile file(path);
     toml::table root;
     try {
