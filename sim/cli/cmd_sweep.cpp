@@ -7,8 +7,10 @@
 
 #include "granclock/errors.hpp"
 #include "granclock/interrupt.hpp"
+#include "granclock/sweep_continuation.hpp"
 #include "granclock/sweep_point.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <thread>
@@ -26,17 +28,19 @@ struct SweepFlags {
     bool dry_run = false;
     bool quiet = false;
     bool reanalyse = false;
+    double continue_to = 0;  // --continue-to: this point's run goes on to that length
+    double continue_cap = 0; // --continue-undetermined: the longest a run may grow
     SlurmOptions slurm_options;
 };
 
 // One point in this process: a worker of the local pool, or a Slurm array task.
-int run_one_point(const Sweep& sweep, int index) {
+int run_one_point(const Sweep& sweep, int index, double continue_to) {
     if (index >= static_cast<int>(sweep.points.size()))
         throw InputError(sweep.file + ": --point " + std::to_string(index) +
                          ": the sweep has points 0 to " + std::to_string(sweep.points.size() - 1));
     const SweepPoint& point = sweep.points[static_cast<std::size_t>(index)];
     const InterruptGuard interrupt_guard;
-    const auto result = run_point(sweep, point, interrupted);
+    const auto result = run_point(sweep, point, interrupted, continue_to);
     if (!result) {
         std::fprintf(stderr, "granclock: point %s stopped; its run resumes next time\n",
                      point.name.c_str());
@@ -48,10 +52,52 @@ int run_one_point(const Sweep& sweep, int index) {
     return result->ok ? 0 : result->exit_status;
 }
 
+// Steps of continuation until no undetermined grid point has a run left below the cap,
+// then the results table and why each grid point still undetermined is so.
+int continue_undetermined(const Sweep& sweep, double cap, int jobs, bool quiet) {
+    check_continuable(sweep);
+    int failed = 0;
+    for (int step = 1;; ++step) {
+        const std::vector<PointResult> results = read_point_results(sweep);
+        if (results.size() < sweep.points.size())
+            throw InputError(sweep.file + ": --continue-undetermined: " +
+                             std::to_string(sweep.points.size() - results.size()) + " of " +
+                             std::to_string(sweep.points.size()) +
+                             " points have no outcome yet; run the sweep to its end first");
+        std::vector<PointTask> tasks;
+        double longest = 0;
+        for (const Continuation& c : plan_continuations(sweep, results, cap)) {
+            tasks.push_back({c.point, c.duration});
+            longest = std::max(longest, c.duration);
+        }
+        if (tasks.empty()) break;
+        std::printf("granclock: step %d: %zu undetermined runs go on, to at most %.0f time units\n",
+                    step, tasks.size(), longest);
+        std::fflush(stdout);
+        const WorkersEnd end = run_workers(sweep, tasks, jobs, quiet);
+        failed += end.failed;
+        if (end.stopped) {
+            gather_results(sweep);
+            std::fprintf(stderr, "granclock: stopped; the same command goes on where it was\n");
+            return 1;
+        }
+    }
+    gather_results(sweep);
+    const std::vector<std::string> left = undetermined_report(sweep, read_point_results(sweep));
+    std::printf("granclock: %zu of %d grid points undetermined with runs of up to %.0f time units "
+                "(%d continuations failed); table in %s/results.h5 and results.csv\n",
+                left.size(), sweep.cells, cap, failed, sweep.folder.c_str());
+    for (const std::string& line : left)
+        std::printf("  %s\n", line.c_str());
+    return failed > 0 ? 1 : 0;
+}
+
 int sweep_with(const SweepFlags& flags) {
     Sweep sweep = read_sweep(flags.file);
     if (!flags.folder.empty()) sweep.folder = flags.folder;
-    if (flags.point >= 0) return run_one_point(sweep, flags.point);
+    if (flags.point >= 0) return run_one_point(sweep, flags.point, flags.continue_to);
+    if (flags.continue_cap > 0)
+        return continue_undetermined(sweep, flags.continue_cap, flags.jobs, flags.quiet);
     if (flags.reanalyse) {
         int count = 0;
         for (const auto& point : sweep.points)
@@ -87,11 +133,12 @@ void register_sweep(CLI::App& app, Command& chosen) {
                       "the sweep folder (default: the file's folder key)");
     sweep->add_option("--jobs", flags->jobs, "worker processes on this machine (default: cores)")
         ->check(CLI::Range(1, 1024));
-    sweep
-        ->add_option("--point", flags->point,
-                     "run only point K (what each worker and array task does)")
-        ->check(CLI::NonNegativeNumber);
-    sweep->add_flag("--slurm", flags->slurm, "submit the points left as one Slurm job array");
+    CLI::Option* point = sweep
+                             ->add_option("--point", flags->point,
+                                          "run only point K (what each worker and array task does)")
+                             ->check(CLI::NonNegativeNumber);
+    CLI::Option* slurm =
+        sweep->add_flag("--slurm", flags->slurm, "submit the points left as one Slurm job array");
     sweep->add_option("--partition", flags->slurm_options.partition, "Slurm partition");
     sweep->add_option("--time", flags->slurm_options.time_limit,
                       "Slurm time limit of each array task, e.g. 02:00:00");
@@ -100,15 +147,37 @@ void register_sweep(CLI::App& app, Command& chosen) {
             "--sbatch-option", flags->slurm_options.extra,
             "a further sbatch option for the job script, e.g. --sbatch-option=--account=phys")
         ->check(one_line());
-    sweep->add_flag("--status", flags->status,
-                    "where the sweep stands (its job array, if submitted); gathers the table of "
-                    "the points done");
-    sweep->add_flag("--dry-run", flags->dry_run,
-                    "print the job script (with --slurm) or the worker commands, run nothing");
+    CLI::Option* status = sweep->add_flag(
+        "--status", flags->status,
+        "where the sweep stands (its job array, if submitted); gathers the table of "
+        "the points done");
+    CLI::Option* dry_run =
+        sweep->add_flag("--dry-run", flags->dry_run,
+                        "print the job script (with --slurm) or the worker commands, run nothing");
     sweep->add_flag("--quiet", flags->quiet, "no progress line");
-    sweep->add_flag("--reanalyse", flags->reanalyse,
-                    "analyse the finished runs again with the sweep's rules of now and gather "
-                    "the table (nothing is run)");
+    CLI::Option* reanalyse =
+        sweep->add_flag("--reanalyse", flags->reanalyse,
+                        "analyse the finished runs again with the sweep's rules of now and gather "
+                        "the table (nothing is run)");
+    CLI::Option* continue_to =
+        sweep
+            ->add_option("--continue-to", flags->continue_to,
+                         "with --point: continue the point's finished run to this many time "
+                         "units by exact resume, and analyse it again")
+            ->check(finite_number() & CLI::PositiveNumber)
+            ->needs(point);
+    sweep
+        ->add_option("--continue-undetermined", flags->continue_cap,
+                     "continue the undetermined runs of every undetermined grid point by exact "
+                     "resume, doubling their length each step up to this many time units, "
+                     "until the point is decided; then report the points left and why")
+        ->check(finite_number() & CLI::PositiveNumber)
+        ->excludes(point)
+        ->excludes(continue_to)
+        ->excludes(slurm)
+        ->excludes(status)
+        ->excludes(dry_run)
+        ->excludes(reanalyse);
     sweep->callback([&chosen, flags] { chosen = [flags] { return sweep_with(*flags); }; });
 }
 

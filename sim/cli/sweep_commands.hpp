@@ -16,6 +16,20 @@ std::string own_executable();
 // The points with no whole outcome yet, or with a failed one (they run again).
 std::vector<int> points_to_run(const Sweep& sweep);
 
+// One worker's job: a point run to its end, or, with continue_to > 0, its finished run
+// continued to that length.
+struct PointTask {
+    int point = 0;
+    double continue_to = 0;
+};
+struct WorkersEnd {
+    int failed = 0;       // tasks whose point ended with a failed outcome
+    bool stopped = false; // interrupted: the runs still going were saved to resume
+};
+// Runs the tasks with at most `jobs` worker processes at a time, with a progress line.
+WorkersEnd run_workers(const Sweep& sweep, const std::vector<PointTask>& tasks, int jobs,
+                       bool quiet);
+
 // Runs the points left with `jobs` workers, then writes the results table. Exit code 0
 // when every point finished, 1 when some failed or the sweep was interrupted.
 int run_local_sweep(const Sweep& sweep, int jobs, bool quiet);

@@ -29,12 +29,24 @@ using Clock = std::chrono::steady_clock;
 
 // Starts `granclock sweep FILE --point K` with its output in the point's log. The worker
 // dies with the sweep (a sweep killed outright leaves no orphans running on).
-pid_t start_worker(const Sweep& sweep, int index) {
+pid_t start_worker(const Sweep& sweep, const PointTask& task) {
+    const int index = task.point;
     const SweepPoint& point_of_sweep = sweep.points[static_cast<std::size_t>(index)];
     const std::string log = point_log_path(sweep, point_of_sweep);
     make_parent_folders(log);
     discard_file(point_result_path(sweep, point_of_sweep)); // a failed outcome of an earlier try
     const std::string exe = own_executable(), point = std::to_string(index);
+    std::vector<std::string> args = {exe,          "sweep",   sweep.file, "--folder",
+                                     sweep.folder, "--point", point};
+    if (task.continue_to > 0) {
+        char duration[32];
+        std::snprintf(duration, sizeof duration, "%.17g", task.continue_to);
+        args.insert(args.end(), {"--continue-to", duration});
+    }
+    std::vector<char*> argv;
+    for (std::string& arg : args)
+        argv.push_back(arg.data());
+    argv.push_back(nullptr);
     const pid_t parent = getpid();
     const pid_t pid = fork();
     if (pid < 0) throw RunError(std::string("cannot start a worker: ") + std::strerror(errno));
@@ -47,8 +59,7 @@ pid_t start_worker(const Sweep& sweep, int index) {
         dup2(fd, STDERR_FILENO);
         close(fd);
     }
-    execl(exe.c_str(), exe.c_str(), "sweep", sweep.file.c_str(), "--folder", sweep.folder.c_str(),
-          "--point", point.c_str(), static_cast<char*>(nullptr));
+    execv(exe.c_str(), argv.data());
     _exit(127);
 }
 
@@ -133,14 +144,7 @@ std::vector<int> points_to_run(const Sweep& sweep) {
 }
 
 std::size_t gather_results(const Sweep& sweep) {
-    std::vector<PointResult> results;
-    for (const auto& point : sweep.points)
-        if (auto result = read_point_result(point_result_path(sweep, point))) {
-            // The point is its name; its number is this sweep file's (a grid extended
-            // since the outcome was written numbers its points anew).
-            result->index = point.index;
-            results.push_back(std::move(*result));
-        }
+    const std::vector<PointResult> results = read_point_results(sweep);
     write_results_table(sweep, results);
     return results.size();
 }
@@ -162,30 +166,31 @@ int local_sweep_status(const Sweep& sweep) {
     return 0;
 }
 
-int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
-    const std::vector<int> todo = points_to_run(sweep);
-    const int total = static_cast<int>(sweep.points.size());
+WorkersEnd run_workers(const Sweep& sweep, const std::vector<PointTask>& tasks, int jobs,
+                       bool quiet) {
+    const int total = static_cast<int>(tasks.size());
     int failed = 0;
     std::size_t next = 0;
     std::map<pid_t, std::pair<int, Clock::time_point>> running; // pid -> point, start
     ProgressLine progress(sweep, jobs, quiet);
     const InterruptGuard interrupt_guard;
     bool stopping = false;
-    while ((!stopping && next < todo.size()) || !running.empty()) {
+    const auto show_progress = [&] {
+        const int started = static_cast<int>(next), busy = static_cast<int>(running.size());
+        progress.show(started - busy - failed, busy, failed, total - started);
+    };
+    while ((!stopping && next < tasks.size()) || !running.empty()) {
         if (interrupted() && !stopping) {
             stopping = true; // each worker saves its run at the next boundary and exits
             for (const auto& [pid, point] : running)
                 kill(pid, SIGTERM);
         }
-        while (!stopping && next < todo.size() && static_cast<int>(running.size()) < jobs)
-            running[start_worker(sweep, todo[next])] = {todo[next], Clock::now()}, ++next;
+        while (!stopping && next < tasks.size() && static_cast<int>(running.size()) < jobs)
+            running[start_worker(sweep, tasks[next])] = {tasks[next].point, Clock::now()}, ++next;
         int status = 0;
         const pid_t pid = waitpid(-1, &status, WNOHANG);
         if (pid <= 0) {
-            progress.show(total - static_cast<int>(todo.size()) + static_cast<int>(next) -
-                              static_cast<int>(running.size()) - failed,
-                          static_cast<int>(running.size()), failed,
-                          static_cast<int>(todo.size() - next));
+            show_progress();
             std::this_thread::sleep_for(std::chrono::milliseconds(500));
             continue;
         }
@@ -201,15 +206,23 @@ int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
         if (result)
             progress.finished_one(std::chrono::duration<double>(Clock::now() - start).count());
     }
-    progress.show(total - static_cast<int>(todo.size()) + static_cast<int>(next) - failed, 0,
-                  failed, static_cast<int>(todo.size() - next));
+    show_progress();
     progress.done();
+    return {failed, stopping};
+}
+
+int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
+    std::vector<PointTask> tasks;
+    for (int index : points_to_run(sweep))
+        tasks.push_back({index, 0});
+    const WorkersEnd end = run_workers(sweep, tasks, jobs, quiet);
     const std::size_t gathered = gather_results(sweep);
     if (!quiet)
-        std::printf("granclock: sweep %s: %zu of %d points have an outcome, %d failed; table in "
+        std::printf("granclock: sweep %s: %zu of %zu points have an outcome, %d failed; table in "
                     "%s/results.h5 and results.csv\n",
-                    sweep.file.c_str(), gathered, total, failed, sweep.folder.c_str());
-    return stopping || failed > 0 ? 1 : 0;
+                    sweep.file.c_str(), gathered, sweep.points.size(), end.failed,
+                    sweep.folder.c_str());
+    return end.stopped || end.failed > 0 ? 1 : 0;
 }
 
 } // namespace granclock::cli

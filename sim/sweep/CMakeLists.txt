@@ -1,7 +1,8 @@
 # Sweeps: sweep files read into points, each point's run and outcome, the results table.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(granclock_sweep src/sweep_file.cpp src/sweep_results.cpp src/sweep_point.cpp)
+add_library(granclock_sweep src/sweep_file.cpp src/sweep_results.cpp src/sweep_point.cpp
+                           src/sweep_continuation.cpp)
 target_include_directories(granclock_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granclock_sweep PUBLIC granclock_analysis
                                       PRIVATE granclock_scene granclock_run granclock_runfile

@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <thread>
 
@@ -113,6 +114,7 @@ TEST_CASE("a sweep killed and run again gives the uninterrupted sweep's table", 
     CHECK(results_without_wall_time(folder) == results_without_wall_time(in_scratch("whole")));
     CHECK(read_file(folder + "/cells.csv") == read_file(in_scratch("whole") + "/cells.csv"));
     for (const auto& entry : fs::directory_iterator(folder + "/runs")) {
+        CHECK(entry.path().extension() == ".h5"); // no lock or partial file left over
         const RunReader a(entry.path().string());
         const RunReader b(in_scratch("whole") + "/runs/" + entry.path().filename().string());
         CHECK(a.checkpoint().position == b.checkpoint().position); // bit for bit
@@ -217,4 +219,67 @@ TEST_CASE("a grid grown after a sweep keeps its points and runs only the new one
           results_without_wall_time(in_scratch("fresh")));
     CHECK(read_file(in_scratch("grown") + "/cells.csv") ==
           read_file(in_scratch("fresh") + "/cells.csv"));
+}
+
+TEST_CASE("undetermined grid points go on by exact resume until decided or at the cap",
+          "[cli][sweep]") {
+    // The CI scene itself as the base (its 200 units leave both grid points undetermined);
+    // output.duration may not be an axis of a sweep whose runs are continued.
+    const std::string path = in_scratch("continued.toml");
+    std::ofstream(path) << "scene = \"" << ci_scene() << "\"\nfolder = \""
+                        << in_scratch("continued") << "\"\n[axes]\n"
+                        << kGrid << "[replicas]\n\"initial.seed\" = [1, 2]\n";
+    REQUIRE(run_granclock("sweep '" + path + "' --quiet").exit_code == 0);
+    const Result r = run_granclock("sweep '" + path + "' --quiet --continue-undetermined 1600");
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("step 1: "));
+    CHECK_THAT(r.out, Catch::Contains("grid points undetermined with runs of up to 1600"));
+
+    // Each continued run is the run that long from the start, bit for bit.
+    int continued = 0;
+    for (const auto& entry : fs::directory_iterator(in_scratch("continued") + "/runs")) {
+        const RunReader stretched(entry.path().string());
+        const double length = stretched.header().scene.outputs.duration;
+        CHECK(length <= 1600);
+        if (length == 200) continue;
+        ++continued;
+        const std::string scene = in_scratch("continued-ref.toml");
+        std::ofstream(scene) << stretched.header().scene_text;
+        const std::string reference = in_scratch("continued-ref.h5");
+        fs::remove(reference);
+        REQUIRE(run_granclock("run '" + scene + "' --quiet --out '" + reference + "'").exit_code ==
+                0);
+        const RunReader whole(reference);
+        INFO(entry.path().filename() << " continued to " << length);
+        CHECK(stretched.checkpoint().position == whole.checkpoint().position);
+        CHECK(stretched.checkpoint().velocity == whole.checkpoint().velocity);
+        REQUIRE(stretched.counts().size() == whole.counts().size());
+        CHECK(stretched.counts().back().left == whole.counts().back().left);
+    }
+    CHECK(continued > 0);
+
+    const std::string with_duration_axis =
+        write_sweep("duration-axis.toml", 200, "\"drive.vb\" = [0.5]", "\"initial.seed\" = [1]");
+    const Result refused =
+        run_granclock("sweep '" + with_duration_axis + "' --continue-undetermined 800");
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.err, Catch::Contains("output.duration is an axis"));
+}
+
+TEST_CASE("a point killed between its run's end and its outcome leaves no lock file behind",
+          "[cli][sweep]") {
+    const std::string sweep = write_sweep("stale-lock.toml", 200, "\"drive.vb\" = [0.5]",
+                                          "\"initial.seed\" = [1]");
+    REQUIRE(run_granclock("sweep '" + sweep + "' --quiet").exit_code == 0);
+    const std::string folder = in_scratch("stale-lock");
+    const auto table = results_without_wall_time(folder);
+    // What a kill in that moment leaves: the finished run, its lock file, no outcome.
+    const std::string run = folder + "/runs/vb0.5_duration200_seed1.h5";
+    std::ofstream(run + ".lock").close();
+    for (const auto& entry : fs::directory_iterator(folder + "/points"))
+        fs::remove(entry.path());
+    REQUIRE(run_granclock("sweep '" + sweep + "' --quiet").exit_code == 0);
+    CHECK_FALSE(fs::exists(run + ".lock"));
+    CHECK(results_without_wall_time(folder) == table);
 }

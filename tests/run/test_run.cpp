@@ -100,6 +100,64 @@ TEST_CASE("a run stopped on request resumes to the uninterrupted run, bit for bi
     CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
 }
 
+TEST_CASE("a finished run continued to a longer duration is the longer run, bit for bit", "[run]") {
+    const Scratch scratch;
+    const std::vector<std::string> outputs{"output.frame_interval=5",
+                                           "output.checkpoint_interval=1000"};
+    const auto with_duration = [&](const char* duration) {
+        std::vector<std::string> sets = outputs;
+        sets.push_back(duration);
+        return header_for(sets);
+    };
+    Run whole = Run::create(with_duration("output.duration=470"), scratch.file("whole.h5"));
+    REQUIRE(run_to_end(whole).kind == RunOutcome::Kind::Finished);
+    const std::string path = scratch.file("continued.h5");
+    {
+        Run shorter = Run::create(with_duration("output.duration=240"), path);
+        REQUIRE(run_to_end(shorter).kind == RunOutcome::Kind::Finished);
+    }
+    CHECK_THROWS_WITH(extend_run_file(path, 240), Catch::Contains("must be longer"));
+    {
+        // The end of 230 is between two boundaries of the grid of 20: samples from 230 to
+        // the last state, at 240, were never taken, and a continuation would have a gap.
+        Run off_grid = Run::create(with_duration("output.duration=230"), scratch.file("off.h5"));
+        REQUIRE(run_to_end(off_grid).kind == RunOutcome::Kind::Finished);
+        CHECK_THROWS_WITH(extend_run_file(scratch.file("off.h5"), 470),
+                          Catch::Contains("engine.rebase_interval"));
+        CHECK_FALSE(std::filesystem::exists(scratch.file("off.h5.partial")));
+    }
+
+    extend_run_file(path, 470);
+    // Until the continuation finishes, the finished file is the 240-unit run.
+    CHECK(RunReader(path).header().scene.outputs.duration == 240);
+    {
+        Run stopped = Run::resume(path);
+        const RunOutcome first =
+            stopped.execute([&] { return stopped.simulator().time() > 300; }, {});
+        REQUIRE(first.kind == RunOutcome::Kind::Stopped);
+    }
+    CHECK(RunReader(path).header().scene.outputs.duration == 240);
+    // The killed continuation goes on from its own checkpoint, not from the old end.
+    CHECK(resume_source(path) == path + ".partial");
+    Run continued = Run::resume(path);
+    CHECK(continued.simulator().time() == 320);
+    REQUIRE(run_to_end(continued).kind == RunOutcome::Kind::Finished);
+
+    const RunReader a(scratch.file("whole.h5")), b(path);
+    CHECK(b.header().scene.outputs.duration == 470);
+    CHECK(b.header().scene_text.find("duration = 470") != std::string::npos);
+    REQUIRE(a.counts().size() == b.counts().size());
+    for (std::size_t k = 0; k < a.counts().size(); ++k) {
+        REQUIRE(a.counts()[k].time == b.counts()[k].time);
+        REQUIRE(a.counts()[k].left == b.counts()[k].left);
+    }
+    REQUIRE(a.frame_count() == b.frame_count());
+    CHECK(a.frame(a.frame_count() - 1).positions == b.frame(b.frame_count() - 1).positions);
+    CHECK(a.checkpoint().position == b.checkpoint().position);
+    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+    CHECK(a.checkpoint().stats.total() == b.checkpoint().stats.total());
+}
+
 TEST_CASE("a run file without a checkpoint cannot be resumed", "[run]") {
     const Scratch scratch;
     CHECK_THROWS_AS(Run::resume(scratch.file("missing.h5")), InputError);

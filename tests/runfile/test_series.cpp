@@ -185,7 +185,8 @@ TEST_CASE("resume drops the samples after the checkpoint and appends after it", 
     CHECK_FALSE(fs::exists(path + ".partial"));
 }
 
-TEST_CASE("resuming a finished run keeps the finished file until the resumed one finishes",
+TEST_CASE("resuming a finished run keeps the finished file until the resumed one finishes, "
+          "and a killed resume goes on from its own checkpoint",
           "[runfile]") {
     const test::ScratchFolder folder;
     const std::string path = folder.file("run.h5");
@@ -204,11 +205,12 @@ TEST_CASE("resuming a finished run keeps the finished file until the resumed one
     }
     CHECK(RunReader(path).counts().size() == 21);
     CHECK(RunReader(path).checkpoint().time == 10.0);
+    CHECK(resume_source(path) == path + ".partial");
     RunWriter again = RunWriter::resume(path);
     again.append_counts(test::make_counts(11.5));
     again.finish();
     const std::vector<double> times = count_times(RunReader(path));
-    CHECK(times.size() == 12);
+    CHECK(times.size() == 13); // 0 to 10, then 11 from the killed resume, and 11.5
     CHECK(times.back() == 11.5);
 }
 

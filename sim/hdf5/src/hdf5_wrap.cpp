@@ -418,6 +418,10 @@ void Dataset::write_text(const Group& parent, const std::string& name, const std
     const std::vector<hsize_t> one{1};
     Handle space = simple_space(one, one, parent.file(), path);
     Handle properties = chunked_properties(type.get(), one, 0, parent.file(), path);
+    // A string of another length needs a type of another size: the old dataset goes.
+    if (parent.contains(name))
+        check(H5Ldelete(parent.id(), name.c_str(), H5P_DEFAULT), parent.file(), path,
+              "cannot replace the dataset");
     Handle dataset = own(H5Dcreate2(parent.id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
                                     properties.get(), H5P_DEFAULT),
                          H5Dclose, parent.file(), path, "cannot create the dataset");

@@ -170,7 +170,7 @@ Run Run::resume(const std::string& path) {
     EngineState state;
     {
         // Closed before the writer reopens the same file for writing.
-        const RunReader stored(path);
+        const RunReader stored(resume_source(path));
         if (!stored.has_checkpoint()) throw InputError(path + ": no checkpoint to resume from");
         impl->header = stored.header();
         state = stored.checkpoint();

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace granclock::runfile {
@@ -154,6 +155,16 @@ void write_header(const h5::Group& root, const RunHeader& header) {
     h5::Dataset::write_text(root, "scene_text", header.scene_text);
     write_parameters(root.create_group("parameters"), header.scene);
     write_particles(root.create_group("particles"), header);
+}
+
+void write_duration(const h5::Group& root, RunHeader& header, double duration) {
+    char value[64];
+    std::snprintf(value, sizeof value, "output.duration=%.17g", duration);
+    SceneReader reader(header.scene_text, root.file(), {value});
+    header.scene = read_scene(reader);
+    header.scene_text = reader.resolved_text();
+    h5::Dataset::write_text(root, "scene_text", header.scene_text);
+    root.open_group("parameters").set_number("output.duration", duration);
 }
 
 RunHeader read_header(const h5::Group& root) {

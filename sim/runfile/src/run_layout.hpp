@@ -24,6 +24,9 @@ void check_extendable(const h5::Group& root);
 
 // Root attributes, /parameters and /particles.
 void write_header(const h5::Group& root, const RunHeader& header);
+// Rewrites the stored scene text and /parameters for a run that now lasts `duration`,
+// and updates `header` to match.
+void write_duration(const h5::Group& root, RunHeader& header, double duration);
 // Scene parsed again from the stored text, so that it holds exactly what the run used.
 RunHeader read_header(const h5::Group& root);
 

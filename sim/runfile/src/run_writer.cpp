@@ -5,6 +5,7 @@
 #include "run_layout.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -213,28 +214,84 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
     return RunWriter(std::move(impl));
 }
 
-RunWriter RunWriter::resume(const std::string& path) {
+namespace {
+
+// True when `file` is a run with a checkpoint that reads back (not one killed while its
+// header was being written).
+bool has_readable_checkpoint(const std::string& file) {
+    try {
+        return runfile::has_checkpoint(runfile::open_run_file(file, false));
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+// The header of the run in `file`, which must be one this version can continue.
+RunHeader continuable_header(const std::string& file) {
+    const h5::Group root = runfile::open_run_file(file, false);
+    runfile::check_extendable(root);
+    if (!runfile::has_checkpoint(root)) throw InputError(file + ": no checkpoint to resume from");
+    return runfile::read_header(root);
+}
+
+std::string number_text(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+void copy_to_partial(const std::string& path) {
+    std::error_code error;
+    fs::copy_file(path, partial_path(path), fs::copy_options::overwrite_existing, error);
+    if (error)
+        throw RunError(path + ": cannot copy it to " + partial_path(path) + " (" + error.message() +
+                       ")");
+}
+
+} // namespace
+
+std::string resume_source(const std::string& path) {
     const std::string partial = partial_path(path);
-    const bool finished = fs::exists(path);
-    if (!finished && !fs::exists(partial)) throw InputError(path + ": no such run file");
-    const std::string source = finished ? path : partial;
-    RunHeader header;
-    {
-        const h5::Group root = runfile::open_run_file(source, false);
-        runfile::check_extendable(root);
-        if (!runfile::has_checkpoint(root))
-            throw InputError(source + ": no checkpoint to resume from");
-        header = runfile::read_header(root);
+    if (fs::exists(partial) && (!fs::exists(path) || has_readable_checkpoint(partial)))
+        return partial;
+    if (fs::exists(path)) return path;
+    throw InputError(path + ": no such run file");
+}
+
+void extend_run_file(const std::string& path, double duration) {
+    if (!fs::exists(path)) throw InputError(path + ": no finished run file to continue");
+    RunHeader header = continuable_header(path);
+    const double stored = header.scene.outputs.duration;
+    if (!(duration > stored))
+        throw InputError(path + ": output.duration: the run lasts " + number_text(stored) +
+                         " already; a continuation must be longer");
+    const double end = runfile::checkpoint_time(runfile::open_run_file(path, false));
+    if (end != stored)
+        throw InputError(
+            path + ": output.duration: the run ended at " + number_text(stored) +
+            ", between two points of the rebase grid (engine.rebase_interval = " +
+            number_text(header.scene.engine.rebase_interval) + "), and its last state is at " +
+            number_text(end) +
+            ": the samples between were never taken. Only a run whose duration is a multiple "
+            "of engine.rebase_interval continues without a gap");
+    copy_to_partial(path);
+    try {
+        const h5::Group root = runfile::open_run_file(partial_path(path), true);
+        runfile::write_duration(root, header, duration);
+        root.flush_file();
+    } catch (...) {
+        discard_file(partial_path(path)); // a copy half made longer is nothing to resume
+        throw;
     }
+}
+
+RunWriter RunWriter::resume(const std::string& path) {
+    const std::string source = resume_source(path);
+    RunHeader header = continuable_header(source);
     // A finished file stays untouched until the resumed run finishes in its turn.
-    if (finished) {
-        std::error_code error;
-        fs::copy_file(path, partial, fs::copy_options::overwrite_existing, error);
-        if (error)
-            throw RunError(path + ": cannot copy it to " + partial + " (" + error.message() + ")");
-    }
+    if (source == path) copy_to_partial(path);
     auto impl = std::make_unique<Impl>(std::move(header), path);
-    h5::Group root = runfile::open_run_file(partial, true);
+    h5::Group root = runfile::open_run_file(impl->partial_file, true);
     const double resumed_at = runfile::checkpoint_time(root);
     Series counts = Series::open(root, Series::counts_spec());
     Series energy = Series::open(root, Series::energy_spec());

@@ -63,23 +63,56 @@ PointResult failed(const SweepPoint& point, int exit_status, const std::string& 
     return result;
 }
 
+// The finished run made ready to go on to `duration`, or nothing when it lasts that long
+// already. A continuation killed on its way goes on from its own checkpoint.
+std::optional<Run> continue_run(const std::string& path, double duration) {
+    if (resumable(partial_path(path))) return Run::resume(path);
+    if (RunReader(path).header().scene.outputs.duration >= duration) return std::nullopt;
+    extend_run_file(path, duration);
+    return Run::resume(path);
+}
+
+struct Progress {
+    bool stopped = false;
+    double wall_seconds = 0; // of this session's part of the run
+};
+
+// Runs the point's run to its end, or on to `continue_to`. Its lock is gone on return:
+// that of a finished run with nothing to do too, which a worker killed between the
+// run's end and its lock's removal leaves behind.
+Progress bring_up_to_date(const Sweep& sweep, const SweepPoint& point, const std::string& path,
+                          const std::function<bool()>& stop_requested, double continue_to) {
+    std::optional<Run> run;
+    if (!fs::exists(path))
+        run.emplace(start_run(sweep, point, path));
+    else if (continue_to > 0)
+        run = continue_run(path, continue_to);
+    if (!run) {
+        const OutputLock nobody_else_writes_it(path);
+        return {};
+    }
+    const RunOutcome outcome = run->execute(stop_requested, {});
+    if (outcome.kind == RunOutcome::Kind::Failed) throw RunError(outcome.failure);
+    return {outcome.kind == RunOutcome::Kind::Stopped, outcome.wall_seconds};
+}
+
 } // namespace
 
 std::optional<PointResult> run_point(const Sweep& sweep, const SweepPoint& point,
-                                     const std::function<bool()>& stop_requested) {
+                                     const std::function<bool()>& stop_requested,
+                                     double continue_to) {
     const std::string path = point_run_path(sweep, point);
     PointResult result;
     try {
-        double wall_seconds = 0;
-        if (!fs::exists(path)) {
-            Run run = start_run(sweep, point, path);
-            const RunOutcome outcome = run.execute(stop_requested, {});
-            if (outcome.kind == RunOutcome::Kind::Stopped) return std::nullopt;
-            if (outcome.kind == RunOutcome::Kind::Failed) throw RunError(outcome.failure);
-            wall_seconds = outcome.wall_seconds;
+        const Progress progress = bring_up_to_date(sweep, point, path, stop_requested, continue_to);
+        if (progress.stopped) {
+            // A stopped continuation: the finished, shorter run stands until it is done.
+            if (fs::exists(path))
+                write_point_result(point_result_path(sweep, point), analyse(sweep, point, path));
+            return std::nullopt;
         }
         result = analyse(sweep, point, path);
-        result.wall_seconds = wall_seconds;
+        result.wall_seconds = progress.wall_seconds;
     } catch (const InputError& e) {
         result = failed(point, 2, e.what());
     } catch (const RunError& e) {

@@ -197,6 +197,16 @@ void vote(CellResult& cell, const std::vector<const PointResult*>& replicas) {
 
 } // namespace
 
+std::vector<PointResult> read_point_results(const Sweep& sweep) {
+    std::vector<PointResult> results;
+    for (const auto& point : sweep.points)
+        if (auto result = read_point_result(point_result_path(sweep, point))) {
+            result->index = point.index; // the point is its name, its number this file's
+            results.push_back(std::move(*result));
+        }
+    return results;
+}
+
 void write_point_result(const std::string& path, const PointResult& r) {
     const PopulationSummary& s = r.summary;
     const json j{{"index", r.index},

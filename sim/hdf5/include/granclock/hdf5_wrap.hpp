@@ -108,7 +108,7 @@ class Dataset {
         write_array_raw(parent, name, shape, data, native_type<T>());
     }
     // A single string (no size limit, unlike an attribute's), stored as a dataset of one
-    // element so that it can carry a checksum.
+    // element so that it can carry a checksum. An existing one is replaced.
     static void write_text(const Group& parent, const std::string& name, const std::string& value);
     static std::string read_text(const Group& parent, const std::string& name);
     // A column of strings: fixed-length, as long as the longest (h5py reads them as bytes).

@@ -32,6 +32,18 @@ struct FrameData {
 // checks compare it with the room the file has.
 std::uint64_t run_file_bytes(const Scene& scene, double time);
 
+// The file a resumed run continues: `path + ".partial"` when it holds a checkpoint (a
+// killed run, or a killed continuation of a finished one), else the finished `path`.
+// Throws InputError when neither exists.
+std::string resume_source(const std::string& path);
+
+// Prepares the finished run `path` to go on to a later `duration`: its `.partial` becomes
+// a copy whose scene text and /parameters say the new duration, and a resume continues
+// from the old end's checkpoint exactly as a run that long from the start would have.
+// The finished file stays as it is until the longer run finishes. Throws InputError when
+// `duration` is not longer than the run.
+void extend_run_file(const std::string& path, double duration);
+
 class RunWriter {
   public:
     // Starts a new run file. While the run goes on the data live in `path + ".partial"`,
@@ -40,9 +52,9 @@ class RunWriter {
     // when `path` is a folder, RunError when the disk has no room for the run's first
     // checkpoint interval (nothing is left behind then).
     static RunWriter create(const std::string& path, const RunHeader& header);
-    // Reopens a finished (`path`) or killed (`path + ".partial"`) run to continue it from
-    // its last checkpoint: series samples later than the checkpoint's time are dropped.
-    // A file of a newer format version, minor or major, is refused.
+    // Reopens a run to continue it from its last checkpoint: the file resume_source()
+    // names. Series samples later than the checkpoint's time are dropped. A file of a
+    // newer format version, minor or major, is refused.
     static RunWriter resume(const std::string& path);
     RunWriter(RunWriter&&) noexcept;
     RunWriter& operator=(RunWriter&&) noexcept;

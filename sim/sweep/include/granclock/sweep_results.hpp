@@ -30,6 +30,10 @@ void write_point_result(const std::string& path, const PointResult& result);
 // The point's outcome, or nothing when its file is missing or unreadable.
 std::optional<PointResult> read_point_result(const std::string& path);
 
+// The outcomes of the sweep's points that have one, in point order. Each carries this
+// sweep file's numbering (a grid extended since an outcome was written numbers anew).
+std::vector<PointResult> read_point_results(const Sweep& sweep);
+
 // The replicas of one grid point, combined.
 struct CellResult {
     int cell = 0;
