@@ -24,6 +24,7 @@ struct RunFlags {
     std::vector<std::string> sets;
     std::string out;
     std::string resume;
+    double until = 0; // with --resume: continue the finished run to this time
     MediaFlags media;
     bool quiet = false;
 };
@@ -117,7 +118,8 @@ Run prepare_resume(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>&
         throw InputError("--resume " + flags.resume +
                          ": the run continues with its own scene; give no SCENE and no --set");
     // The run's own name, also when given as the partial file a killed run left.
-    Run run = Run::resume(final_path_of(flags.resume));
+    const std::string path = final_path_of(flags.resume);
+    Run run = flags.until > 0 ? Run::extend(path, flags.until) : Run::resume(path);
     // The run's own scene for its drawing tables; the simulator's came with the header.
     SceneReader reader(run.header().scene_text, flags.resume);
     media = make_run_media(reader, run.header().scene, flags.media);
@@ -179,16 +181,25 @@ void register_run(CLI::App& app, Command& chosen) {
     run->add_option("--set", flags->sets, "override a scene key, e.g. --set drive.vb=0.8")
         ->type_name("KEY=VALUE")
         ->check(one_line());
-    run->add_option("--out", flags->out, "run file (default: output.file or out/<name>.h5)")
-        ->check(one_line());
-    run->add_option("--resume", flags->resume,
-                    "continue a stopped or killed run from its last checkpoint")
-        ->check(one_line());
-    run->add_option("--movie", flags->media.movie_file,
-                    "also film the run into this file (.mp4, .webm, .mkv)");
+    CLI::Option* out =
+        run->add_option("--out", flags->out, "run file (default: output.file or out/<name>.h5)")
+            ->check(one_line());
+    CLI::Option* resume = run->add_option("--resume", flags->resume,
+                                          "continue a stopped or killed run from its last "
+                                          "checkpoint (it keeps its own file)")
+                              ->check(one_line())
+                              ->excludes(out);
+    run->add_option("--until", flags->until,
+                    "with --resume: continue a finished run to this time (a longer "
+                    "output.duration), by exact resume from its end")
+        ->check(finite_number() & CLI::PositiveNumber)
+        ->needs(resume);
+    CLI::Option* movie = run->add_option("--movie", flags->media.movie_file,
+                                         "also film the run into this file (.mp4, .webm, .mkv)");
     run->add_option("--codec", flags->media.codec,
                     "movie encoder: libx264, libsvtav1, libvpx-vp9 or ffv1 (default: by the "
-                    "movie file's extension, .mp4 libx264, .webm libvpx-vp9, .mkv ffv1)");
+                    "movie file's extension, .mp4 libx264, .webm libvpx-vp9, .mkv ffv1)")
+        ->needs(movie);
     run->add_flag("--no-movie", flags->media.no_movie, "no movie, even if the scene has [movie]");
     run->add_flag("--no-stills", flags->media.no_stills,
                   "no stills, even if the scene has [stills]");

@@ -125,6 +125,11 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
         {"render '" + run + "' --still t=10 --size 4294967360x48 --out x.png",
          {"--size", "4294967360x48", "1 to 100000"}},
         {"render '" + run + "' --still t=10 --samples 0 --out x.png", {"--samples", "1,2,4,8,16"}},
+        // Flags that did nothing in their combination, silently.
+        {"run --resume '" + run + "' --out x.h5", {"--out", "--resume"}},
+        {"run --codec ffv1", {"--codec", "--movie"}},
+        {"run --until 500", {"--until", "--resume"}},
+        {"run --resume '" + run + "' --until 100", {"output.duration", "must be longer"}},
     };
     for (const Case& c : cases) {
         INFO(c.args);

@@ -200,6 +200,27 @@ TEST_CASE("output intervals do not change the trajectory", "[cli]") {
     }
 }
 
+TEST_CASE("run --resume --until continues a finished run to the longer run, bit for bit", "[cli]") {
+    const std::string longer = in_scratch("until-reference.h5");
+    REQUIRE(run_granclock("run --quiet '" + ci_scene() + "' --set output.duration=400 --out '" +
+                          longer + "'")
+                .exit_code == 0);
+    const std::string continued = in_scratch("until-continued.h5");
+    REQUIRE(run_granclock("run --quiet '" + ci_scene() + "' --out '" + continued + "'").exit_code ==
+            0);
+    const Result r = run_granclock("run --quiet --resume '" + continued + "' --until 400");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("to t = 400.0"));
+    const RunReader a(longer), b(continued);
+    CHECK(b.header().scene.outputs.duration == 400);
+    REQUIRE(a.counts().size() == b.counts().size());
+    CHECK(a.counts().back().left == b.counts().back().left);
+    CHECK(a.frame_count() == b.frame_count());
+    CHECK(a.checkpoint().position == b.checkpoint().position); // bit for bit
+    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+}
+
 TEST_CASE("a second run onto the same --out is refused and removes nothing of the first", "[cli]") {
     // The first run is long enough never to finish here: it is stopped by SIGINT once the
     // second has been refused, so nothing depends on how fast either runs.

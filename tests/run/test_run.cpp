@@ -172,6 +172,8 @@ TEST_CASE("a damaged checkpoint is refused with the first bad sphere, not resume
         REQUIRE(run_to_end(run).kind == RunOutcome::Kind::Finished);
     }
     const EngineState good = RunReader(path).checkpoint();
+    const std::string pristine = scratch.file("pristine.h5");
+    std::filesystem::copy_file(path, pristine);
     const Container box = RunReader(path).header().scene.system.container;
     struct Damage {
         const char* what;
@@ -194,11 +196,19 @@ TEST_CASE("a damaged checkpoint is refused with the first bad sphere, not resume
         {"a species changed",
          [](EngineState& s) { s.species[0] = static_cast<std::uint8_t>(1 - s.species[0]); },
          "spheres, the run"},
+        {"a negative time since the last collision",
+         [](EngineState& s) { s.since_last_collision[3] = -1; }, "sphere 3"},
+        {"a time off the rebase grid", [](EngineState& s) { s.time = 37; }, "the time 37"},
+        {"a time past the end", [](EngineState& s) { s.time = 1e9; }, "the time 1e+09"},
+        {"a negative time", [](EngineState& s) { s.time = -100; }, "the time -100"},
+        {"a NaN time", [](EngineState& s) { s.time = std::nan(""); }, "the time nan"},
     };
     for (const Damage& d : damages) {
         INFO(d.what);
         EngineState bad = good;
         d.apply(bad);
+        std::filesystem::copy_file(pristine, path,
+                                   std::filesystem::copy_options::overwrite_existing);
         {
             RunWriter writer = RunWriter::resume(path);
             writer.write_checkpoint(bad);

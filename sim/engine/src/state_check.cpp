@@ -75,6 +75,8 @@ void check_state(const System& system, const EngineState& state, double floor_he
         if (!finite(x) || !finite(&state.velocity[3 * i]) ||
             std::isnan(state.since_last_collision[i]))
             refuse(i, x, "a position, velocity or collision time is not a finite number");
+        if (state.since_last_collision[i] < 0)
+            refuse(i, x, "its time since its last collision is negative");
         if (const std::string fault = placement_fault(system, x, radius, floor_height);
             !fault.empty())
             refuse(i, x, fault);

@@ -7,6 +7,7 @@
 #include "granclock/atomic_file.hpp"
 #include "granclock/disk_space.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -105,6 +106,21 @@ void check_disk_space(const Scene& scene, const std::string& path) {
                      "limits.check_disk_space = false)");
 }
 
+// A checkpoint's time as a run writes it: a boundary of the rebase grid from the start to
+// the end's. Anything else is a damaged or forged file, refused before its resume would
+// drop the samples after that time.
+void check_checkpoint_time(const std::string& path, double time, const Scene& scene) {
+    const double grid = scene.engine.rebase_interval;
+    const double steps = time / grid;
+    const bool on_grid = std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, steps);
+    if (std::isfinite(time) && time >= 0 && time <= scene.outputs.duration + grid && on_grid)
+        return;
+    throw InputError(format("%s: /checkpoint: the time %g is not one a run writes (a multiple of "
+                            "engine.rebase_interval = %g from 0 to output.duration = %g and one "
+                            "interval more); the file is damaged",
+                            path.c_str(), time, grid, scene.outputs.duration));
+}
+
 } // namespace
 
 struct Run::Impl {
@@ -174,6 +190,7 @@ Run Run::resume(const std::string& path) {
         if (!stored.has_checkpoint()) throw InputError(path + ": no checkpoint to resume from");
         impl->header = stored.header();
         state = stored.checkpoint();
+        check_checkpoint_time(path, state.time, impl->header.scene);
         for (const Counts& c : stored.counts())
             if (c.time <= state.time) impl->log.counts.push_back(c);
     }
@@ -190,6 +207,13 @@ Run Run::resume(const std::string& path) {
     impl->writer.emplace(RunWriter::resume(path));
     impl->record_crossings();
     return Run(std::move(impl));
+}
+
+Run Run::extend(const std::string& path, double duration) {
+    const std::string source = resume_source(path);
+    if (source == path || RunReader(source).header().scene.outputs.duration != duration)
+        extend_run_file(path, duration);
+    return resume(path);
 }
 
 const RunHeader& Run::header() const {

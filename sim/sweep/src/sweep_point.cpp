@@ -63,13 +63,12 @@ PointResult failed(const SweepPoint& point, int exit_status, const std::string& 
     return result;
 }
 
-// The finished run made ready to go on to `duration`, or nothing when it lasts that long
-// already. A continuation killed on its way goes on from its own checkpoint.
+// The finished run continued to `duration`, or nothing when it lasts that long already.
 std::optional<Run> continue_run(const std::string& path, double duration) {
-    if (resumable(partial_path(path))) return Run::resume(path);
-    if (RunReader(path).header().scene.outputs.duration >= duration) return std::nullopt;
-    extend_run_file(path, duration);
-    return Run::resume(path);
+    if (!resumable(partial_path(path)) &&
+        RunReader(path).header().scene.outputs.duration >= duration)
+        return std::nullopt;
+    return Run::extend(path, duration);
 }
 
 struct Progress {

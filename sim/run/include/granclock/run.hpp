@@ -34,6 +34,9 @@ class Run {
     // The run stored in `path` (or `path.partial`), continued from its last checkpoint.
     // Throws InputError when there is none.
     static Run resume(const std::string& path);
+    // The finished run in `path` continued to the longer `duration` (extend_run_file);
+    // a continuation killed on its way goes on from its own checkpoint.
+    static Run extend(const std::string& path, double duration);
     Run(Run&&) noexcept;
     Run& operator=(Run&&) noexcept;
     ~Run();
