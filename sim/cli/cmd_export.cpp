@@ -4,6 +4,7 @@
 #include "file_names.hpp"
 
 #include "granclock/export.hpp"
+#include "granclock/input_file.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -21,6 +22,8 @@ int export_command(const ExportArgs& a) {
     if (!a.xyz.empty()) require_extension("--xyz", a.xyz, "extended XYZ", {".xyz", ".extxyz"});
     if (!a.h5md.empty()) require_extension("--h5md", a.h5md, "H5MD", {".h5md", ".h5"});
     if (!a.xdmf.empty()) require_extension("--xdmf", a.xdmf, "XDMF", {".xdmf", ".xmf"});
+    require_separate_outputs({{"run file", a.run_file}},
+                             {{"--xyz", a.xyz}, {"--h5md", a.h5md}, {"--xdmf", a.xdmf}});
     const RunReader run(a.run_file);
     if (run.frame_count() == 0)
         throw InputError(a.run_file + ": the run stored no frames (set output.frame_interval)");

@@ -8,6 +8,7 @@
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
 #include "granclock/hole_flux.hpp"
+#include "granclock/input_file.hpp"
 #include "granclock/runfile.hpp"
 #ifdef GRANCLOCK_WITH_RENDER
 #include "granclock/plot.hpp"
@@ -40,6 +41,7 @@ struct Measured {
 };
 
 Measured measure(const FluxArgs& a) {
+    require_separate_outputs({{"run file", a.run}}, {{"--plot", a.plot}});
     const RunReader run(a.run);
     if (!run.has_crossings())
         throw InputError(a.run + ": a run file of format 1.0 keeps no passages through the "

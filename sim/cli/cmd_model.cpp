@@ -9,6 +9,7 @@
 #include "option_checks.hpp"
 
 #include "granclock/flux_io.hpp"
+#include "granclock/input_file.hpp"
 #include "granclock/scene.hpp"
 
 #include <cstdio>
@@ -35,6 +36,7 @@ using Loaded = ModelScene;
 
 Loaded load(const ModelArgs& a) {
     if (a.scene.empty()) throw InputError("model: give a SCENE file (granclock model SCENE)");
+    require_separate_outputs({{"scene", a.scene}}, {{"--out", a.out}});
     Loaded l = load_model_scene(a.scene, a.sets, a.D, a.vb);
     if (!a.method.empty())
         l.settings.attractor.integration.method = flux::method_from_string(a.method);

@@ -9,6 +9,7 @@
 
 #include "granclock/errors.hpp"
 #include "granclock/flux_io.hpp"
+#include "granclock/input_file.hpp"
 #include "granclock/plot.hpp"
 #include "granclock/runfile.hpp"
 #include "granclock/scene.hpp"
@@ -224,6 +225,12 @@ int plot_phase_diagram(const PlotArgs& a) {
 }
 
 int plot_command(const PlotArgs& a) {
+    require_separate_outputs(
+        {{"run or results file", a.run_file}, {"--model scene", a.model_scene}},
+        {{"--counts", a.counts},
+         {"--orbit", a.orbit},
+         {"--flow", a.flow},
+         {"--phase-diagram", a.phase_diagram}});
     if (!a.phase_diagram.empty()) return plot_phase_diagram(a);
     if (a.run_file.empty() == a.model_scene.empty())
         throw InputError("plot: give a RUN file or --model SCENE (one of them)");

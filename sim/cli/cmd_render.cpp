@@ -8,6 +8,7 @@
 #include "granclock/capture.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/frame_check.hpp"
+#include "granclock/input_file.hpp"
 #include "granclock/interrupt.hpp"
 #include "granclock/period.hpp"
 #include "granclock/png.hpp"
@@ -202,6 +203,7 @@ void show_progress(std::size_t done, std::size_t total) {
 int movie_command(const RenderArgs& args) {
     if (!args.still.empty() || args.strip != 0 || !args.times.empty() || !args.out.empty())
         throw InputError("render: --movie writes its own file; give no --still, --strip or --out");
+    require_separate_outputs({{"run file", args.run_file}}, {{"--movie", *args.movie.file}});
     RunFrames stored(args.run_file);
     const RunReader& run = stored.run();
     const MovieSettings settings = movie_settings_for(run, args);
@@ -234,6 +236,7 @@ int render_command(const RenderArgs& args) {
         throw InputError("render: give one of --still, --strip (or --times) or --movie");
     if (args.out.empty()) throw InputError("render: --still and --strip need --out FILE.png");
     require_extension("--out", args.out, args.still.empty() ? "a strip" : "a still", {".png"});
+    require_separate_outputs({{"run file", args.run_file}}, {{"--out", args.out}});
     RunFrames stored(args.run_file);
     const render::RenderOptions options = options_for(stored.run(), args);
     const auto& times = stored.frames().frame_times();
@@ -285,6 +288,8 @@ int check_frame_command(const CheckArgs& args) {
         const auto dot = args.reference.rfind(".png");
         difference = args.reference.substr(0, dot) + ".diff.png";
     }
+    require_separate_outputs({{"run file", args.run_file}, {"--reference", args.reference}},
+                             {{"--difference", difference}});
     const auto result = render::check_frame(image, args.reference, tolerance, difference);
     std::printf("check-frame: %s: %s\n", result.passed ? "passed" : "FAILED",
                 result.summary().c_str());

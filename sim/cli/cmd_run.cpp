@@ -6,6 +6,7 @@
 #include "run_media.hpp"
 
 #include "granclock/atomic_file.hpp"
+#include "granclock/input_file.hpp"
 #include "granclock/interrupt.hpp"
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
@@ -110,6 +111,8 @@ Run prepare_new(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>& me
     header.scene_source = reader.source();
     header.scene_text = reader.resolved_text();
     const std::string path = run_path(flags, header.scene);
+    require_separate_outputs({{"scene", flags.scene}},
+                             {{"--out", path}, {"--movie", flags.media.movie_file}});
     return Run::create(std::move(header), path);
 }
 
@@ -119,6 +122,8 @@ Run prepare_resume(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>&
                          ": the run continues with its own scene; give no SCENE and no --set");
     // The run's own name, also when given as the partial file a killed run left.
     const std::string path = final_path_of(flags.resume);
+    require_separate_outputs({{"run file", path}, {"run file", partial_path(path)}},
+                             {{"--movie", flags.media.movie_file}});
     Run run = flags.until > 0 ? Run::extend(path, flags.until) : Run::resume(path);
     // The run's own scene for its drawing tables; the simulator's came with the header.
     SceneReader reader(run.header().scene_text, flags.resume);

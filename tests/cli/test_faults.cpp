@@ -76,6 +76,11 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
     std::filesystem::create_directories(in_scratch("a-folder"));
     const std::string fifo = in_scratch("a-fifo");
     REQUIRE(mkfifo(fifo.c_str(), 0600) == 0); // read, it would block until a writer came
+    // Copies, so that an output that did overwrite its input harms no other test.
+    const std::string scene = in_scratch("own-scene.toml"), own_run = in_scratch("own-run.h5");
+    std::filesystem::copy_file(ci_scene(), scene);
+    std::filesystem::copy_file(run, own_run);
+    const std::string scene_bytes = read_file(scene), run_bytes = read_file(own_run);
     struct Case {
         std::string args;
         std::vector<std::string> named;
@@ -125,6 +130,12 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
         {"render '" + run + "' --still t=10 --size 4294967360x48 --out x.png",
          {"--size", "4294967360x48", "1 to 100000"}},
         {"render '" + run + "' --still t=10 --samples 0 --out x.png", {"--samples", "1,2,4,8,16"}},
+        // Outputs onto inputs, by identity: the same file through another spelling too.
+        {"run '" + scene + "' --quiet --out '" + scene + "'", {"--out", "overwrite the scene"}},
+        {"export '" + own_run + "' --h5md '" + scratch().string() + "/./own-run.h5'",
+         {"--h5md", "overwrite the run file"}},
+        {"plot '" + own_run + "' --counts '" + own_run + "'", {"--counts", "overwrite"}},
+        {"plot '" + own_run + "' --counts x.png --orbit ./x.png", {"--orbit", "the same file"}},
         // Flags that did nothing in their combination, silently.
         {"run --resume '" + run + "' --out x.h5", {"--out", "--resume"}},
         {"run --codec ffv1", {"--codec", "--movie"}},
@@ -137,6 +148,8 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
     }
     CHECK_FALSE(std::filesystem::exists(out));
     CHECK_FALSE(std::filesystem::exists(out + ".partial"));
+    CHECK(read_file(scene) == scene_bytes);
+    CHECK(read_file(own_run) == run_bytes);
 }
 
 TEST_CASE("a runaway energy stops the run with its cause, not as a collapse", "[cli]") {

@@ -5,7 +5,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 # `granclock model` on its own (the full program links every library).
 add_executable(granclock_model_cli model_cli_main.cpp ${PROJECT_SOURCE_DIR}/sim/cli/cmd_model.cpp)
 target_include_directories(granclock_model_cli PRIVATE ${PROJECT_SOURCE_DIR}/sim/cli)
-target_link_libraries(granclock_model_cli PRIVATE granclock_flux granclock_scene CLI11::CLI11)
+target_link_libraries(granclock_model_cli PRIVATE granclock_flux granclock_scene granclock_files CLI11::CLI11)
 granclock_warnings(granclock_model_cli)
 
 granclock_add_test(flux_tests
