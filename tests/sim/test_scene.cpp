@@ -84,7 +84,7 @@ TEST_CASE("a misspelt key passes read_scene and is refused by finish()", "[scene
 TEST_CASE("bad scenes are refused with the file, the key and what is allowed", "[scene]") {
     require_refused("[drive]\nvbb = 1.0\n", "drive.vbb", "unknown key");
     require_refused("[drive]\nvb = \"fast\"\n", "drive.vb", "expected a number");
-    require_refused("[small]\nradius = -1.0\n", "small.radius", "> 0");
+    require_refused("[small]\nradius = -1.0\n", "small.radius", ">= 0.001");
     require_refused("[collisions]\nwall_restitution = 1.5\n", "collisions.wall_restitution",
                     "(0, 1]");
     require_refused("[container]\nhole_width = 60.0\n", "container.hole_width", "within the wall");

@@ -11,11 +11,25 @@
 namespace granclock {
 namespace {
 
+// Where a run stops making progress, measured on the CI scene (50 time units, 0.17 s):
+// spheres of radius 1e-4 (1e-3 runs as fast), gravity 1e9 (1e5 takes 2 s), a box side
+// of 1e300 (1e6 takes 0.7 s), a rebase grid of 1e-300 (endless boundaries) or 1e6 (the
+// last checkpoint waits a million time units), a sample interval of 1e-300 (samples
+// pile up at one time). The ranges keep an order of magnitude or more from those.
+// (Sample intervals: see kFinestInterval.)
+constexpr Range kRadii{1e-3, 1e300};
+constexpr Range kBoxSides{0.0, 1e6, true, false};
+constexpr Range kGravity{0.0, 1e4, true, false};
+constexpr Range kRebaseGrid{1e-2, 1e3};
+// A sample interval below this share of the run's duration is lost in the round-off of
+// the times it is added to, late in the run (double precision: 2.2e-16).
+constexpr double kFinestInterval = 1e-12;
+
 Container read_container(SceneReader& r) {
     Container c;
-    c.compartment_width = r.number("container.compartment_width", c.compartment_width, positive());
-    c.depth = r.number("container.depth", c.depth, positive());
-    c.height = r.number("container.height", c.height, positive());
+    c.compartment_width = r.number("container.compartment_width", c.compartment_width, kBoxSides);
+    c.depth = r.number("container.depth", c.depth, kBoxSides);
+    c.height = r.number("container.height", c.height, kBoxSides);
     c.hole_width = r.number("container.hole_width", c.hole_width, positive());
     c.hole_height = r.number("container.hole_height", c.hole_height, positive());
     c.hole_center_y = r.number("container.hole_center_y", 0.5 * c.depth);
@@ -35,7 +49,7 @@ Container read_container(SceneReader& r) {
 
 Species read_species(SceneReader& r, const std::string& table, const Species& fallback) {
     Species s;
-    s.radius = r.number(table + ".radius", fallback.radius, positive());
+    s.radius = r.number(table + ".radius", fallback.radius, kRadii);
     // Same material by default: mass scales with volume (m1 = 1 at r1 = 1).
     s.mass = r.number(table + ".mass", s.radius * s.radius * s.radius, positive());
     s.count = static_cast<int>(r.integer(table + ".count", fallback.count, 0, 10'000'000));
@@ -73,9 +87,16 @@ Drive read_drive(SceneReader& r) {
     explain_other_drives_keys(r, info);
     Drive d;
     d.kind = info.kind;
-    for (const DriveParameter& p : info.parameters)
-        d.*p.field =
-            r.number(std::string(p.key), p.fallback, p.zero_allowed ? non_negative() : positive());
+    for (const DriveParameter& p : info.parameters) {
+        const std::string key(p.key);
+        d.*p.field = r.number(key, p.fallback, p.zero_allowed ? non_negative() : positive());
+        if (d.*p.field != 0 && d.*p.field < p.smallest)
+            throw r.error(key, "must be " + Range{p.smallest}.describe() +
+                                   ": a shorter stroke makes no progress; " +
+                                   (p.zero_allowed ? "0 gives the limit of a vanishing one"
+                                                   : "for the limit of a vanishing one use "
+                                                     "drive.kind = \"zero-amplitude\""));
+    }
     if (info.derive) {
         // Both fix the floor's speed (with the amplitude); only one may be given.
         if (r.has("drive.frequency") && r.has("drive.vb"))
@@ -126,6 +147,18 @@ Outputs read_outputs(SceneReader& r) {
     o.checkpoint_interval =
         r.number("output.checkpoint_interval", o.checkpoint_interval, non_negative());
     o.file = r.text("output.file", o.file);
+    const std::pair<const char*, double> intervals[] = {
+        {"output.count_interval", o.count_interval},
+        {"output.frame_interval", o.frame_interval},
+        {"output.energy_interval", o.energy_interval},
+        {"output.checkpoint_interval", o.checkpoint_interval}};
+    for (const auto& [key, interval] : intervals)
+        if (interval > 0 && interval < kFinestInterval * o.duration)
+            throw r.error(key, "must be 0 (none) or " +
+                                   Range{kFinestInterval * o.duration}.describe() +
+                                   " (output.duration x 1e-12): a shorter interval is lost in "
+                                   "the round-off of the run's times, and samples pile up at one "
+                                   "time");
     return o;
 }
 
@@ -165,14 +198,14 @@ Scene read_scene(SceneReader& r) {
                                      "large.count > 0");
     scene.system.restitution = read_restitution(r);
     scene.system.drive = read_drive(r);
-    scene.system.gravity = r.number("gravity", scene.system.gravity, positive());
+    scene.system.gravity = r.number("gravity", scene.system.gravity, kGravity);
     check_drive(r, scene.system);
     scene.initial = read_initial(r, scene.system);
     scene.outputs = read_outputs(r);
     scene.limits = read_limits(r);
     scene.engine.cell_size = r.number("engine.cell_size", scene.engine.cell_size, non_negative());
     scene.engine.rebase_interval =
-        r.number("engine.rebase_interval", scene.engine.rebase_interval, positive());
+        r.number("engine.rebase_interval", scene.engine.rebase_interval, kRebaseGrid);
     const double largest = 2.0 * scene.system.max_radius();
     if (scene.engine.cell_size != 0 && scene.engine.cell_size < largest)
         throw r.error("engine.cell_size", "must be 0 (automatic) or at least the largest "

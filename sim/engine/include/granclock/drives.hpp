@@ -18,11 +18,21 @@ class FloorDrive;
 }
 
 // One [drive] key and the Drive field it sets.
+// The shortest strokes of the moving floors, measured on the CI scene (50 time units):
+// the sinusoid's 1e-3 runs in 0.24 s, 1e-4 in 1.0 s and 1e-9 makes no progress; the
+// saw-tooth's and the triangle's 1e-8 run as fast as longer ones (0.16 s) and 1e-300
+// makes no progress. The vanishing stroke has its own exact drive (zero-amplitude).
+inline constexpr double kSmallestSinusoidStroke = 1e-3;
+inline constexpr double kSmallestLinearStroke = 1e-8;
+
 struct DriveParameter {
     std::string_view key; // full scene key, e.g. "drive.amplitude"
     double Drive::*field;
     double fallback;
     bool zero_allowed; // else the value must be > 0
+    // The least positive value allowed: below it a run makes no progress (a stroke so
+    // short that the floor's turns come faster than its collisions). 0: none.
+    double smallest = 0;
 };
 
 struct DriveInfo {

@@ -199,7 +199,7 @@ constexpr DriveParameter kParameters[] = {
     // drive.frequency when that is given
     {"drive.vb", &Drive::vb, 0.72, false},
     // A: the floor moves between 0 and 2A
-    {"drive.amplitude", &Drive::amplitude, 0.1, false},
+    {"drive.amplitude", &Drive::amplitude, 0.1, false, kSmallestSinusoidStroke},
     // f = omega / 2 pi, cycles per sqrt(r1/g); 0 (the default): set by drive.vb
     {"drive.frequency", &Drive::frequency, 0.0, true},
 };
