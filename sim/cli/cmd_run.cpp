@@ -170,7 +170,11 @@ int run_with(const RunFlags& flags) {
     }
     if (outcome.kind == RunOutcome::Kind::Failed)
         throw RunError(outcome.failure + "; " + resume_hint(run, outcome));
-    std::fprintf(stderr, "granclock: interrupted at t = %.1f; %s\n", outcome.time,
+    std::fprintf(stderr, "granclock: interrupted at t = %.1f%s; %s\n", outcome.time,
+                 outcome.between_checkpoints
+                     ? " without a new checkpoint (the next rebase boundary did not come in "
+                       "time; what ran since the last one is lost)"
+                     : "",
                  resume_hint(run, outcome).c_str());
     return 1;
 }

@@ -158,6 +158,35 @@ TEST_CASE("a finished run continued to a longer duration is the longer run, bit 
     CHECK(a.checkpoint().stats.total() == b.checkpoint().stats.total());
 }
 
+TEST_CASE("a stop that cannot wait for the next boundary keeps the last checkpoint, which "
+          "resumes exactly",
+          "[run]") {
+    const Scratch scratch;
+    // Boundaries 1000 apart: a stop asked at 1100 would wait 900 time units for one.
+    const std::vector<std::string> sets{"output.duration=2000", "engine.rebase_interval=1000",
+                                        "output.checkpoint_interval=1000"};
+    Run whole = Run::create(header_for(sets), scratch.file("whole.h5"));
+    REQUIRE(run_to_end(whole).kind == RunOutcome::Kind::Finished);
+    {
+        Run stopped = Run::create(header_for(sets), scratch.file("stopped.h5"));
+        stopped.set_stop_grace(0);
+        const RunOutcome first =
+            stopped.execute([&] { return stopped.simulator().time() > 1100; }, {});
+        REQUIRE(first.kind == RunOutcome::Kind::Stopped);
+        CHECK(first.between_checkpoints);
+        CHECK(first.time < 2000);
+        CHECK(first.checkpoint_time == 1000);
+    }
+    CHECK(RunReader(scratch.file("stopped.h5")).checkpoint().time == 1000);
+    Run resumed = Run::resume(scratch.file("stopped.h5"));
+    REQUIRE(run_to_end(resumed).kind == RunOutcome::Kind::Finished);
+    const RunReader a(scratch.file("whole.h5")), b(scratch.file("stopped.h5"));
+    REQUIRE(a.counts().size() == b.counts().size());
+    CHECK(a.counts().back().left == b.counts().back().left);
+    CHECK(a.checkpoint().position == b.checkpoint().position); // bit for bit
+    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+}
+
 TEST_CASE("a run file without a checkpoint cannot be resumed", "[run]") {
     const Scratch scratch;
     CHECK_THROWS_AS(Run::resume(scratch.file("missing.h5")), InputError);

@@ -135,9 +135,16 @@ struct Simulator::Impl {
     HoleCrossingObserver crossing_observer = nullptr;
     void* crossing_user = nullptr;
 
-    // Collapse guard.
-    static constexpr std::uint64_t kCollapseWindow = 1u << 22; // events between checks
-    std::uint64_t events_until_check = kCollapseWindow;
+    AbandonCheck abandon_check = nullptr;
+    void* abandon_user = nullptr;
+
+    // Polls (the abandon check) every kPollWindow events, the collapse guard every
+    // kPollsPerCollapseCheck polls: one countdown on the hot path for both.
+    static constexpr std::uint64_t kPollWindow = 1u << 16;
+    static constexpr int kPollsPerCollapseCheck = 64;
+    static constexpr std::uint64_t kCollapseWindow = kPollWindow * kPollsPerCollapseCheck;
+    std::uint64_t events_until_check = kPollWindow;
+    int polls_until_collapse_check = kPollsPerCollapseCheck;
     double time_at_check = 0;
 
     Impl(const System& s, const EngineOptions& o)
@@ -578,11 +585,19 @@ struct Simulator::Impl {
     // Called once per processed event (stale ones included): a countdown, so that the hot
     // path does not add up the statistics every time.
     void guard_against_collapse() {
-        if (--events_until_check == 0) check_time_advances();
+        if (--events_until_check == 0) poll();
+    }
+
+    void poll() {
+        events_until_check = kPollWindow;
+        if (abandon_check && abandon_check(abandon_user))
+            throw RunAbandoned("the run was abandoned at t = " + std::to_string(origin + now) +
+                               ", between two boundaries of the rebase grid");
+        if (--polls_until_collapse_check == 0) check_time_advances();
     }
 
     void check_time_advances() {
-        events_until_check = kCollapseWindow;
+        polls_until_collapse_check = kPollsPerCollapseCheck;
         const double elapsed = origin + now - time_at_check;
         if (elapsed < 1e-6) {
             std::ostringstream what;
@@ -631,7 +646,8 @@ struct Simulator::Impl {
         for (std::size_t i = 0; i < particles.size(); ++i)
             times[i] = plans[i].next_time;
         calendar.reset(times);
-        events_until_check = kCollapseWindow;
+        events_until_check = kPollWindow;
+        polls_until_collapse_check = kPollsPerCollapseCheck;
         time_at_check = origin;
         at_boundary = true;
     }
@@ -886,6 +902,11 @@ void Simulator::set_collision_observer(CollisionObserver observer, void* user) {
 void Simulator::set_hole_crossing_observer(HoleCrossingObserver observer, void* user) {
     impl_->crossing_observer = observer;
     impl_->crossing_user = user;
+}
+
+void Simulator::set_abandon_check(AbandonCheck check, void* user) {
+    impl_->abandon_check = check;
+    impl_->abandon_user = user;
 }
 
 } // namespace granclock

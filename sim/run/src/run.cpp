@@ -121,6 +121,25 @@ void check_checkpoint_time(const std::string& path, double time, const Scene& sc
                             path.c_str(), time, grid, scene.outputs.duration));
 }
 
+// Past the grace after a stop request, the simulator is told to give up where it is.
+class StopDeadline {
+  public:
+    StopDeadline(const std::function<bool()>& stop_requested, double grace_seconds)
+        : stop_requested_(stop_requested), grace_(grace_seconds) {}
+    static bool passed(void* self) { return static_cast<StopDeadline*>(self)->passed(); }
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    bool passed() {
+        if (!stop_requested_ || !stop_requested_()) return false;
+        if (!asked_) asked_ = Clock::now();
+        return std::chrono::duration<double>(Clock::now() - *asked_).count() >= grace_;
+    }
+    const std::function<bool()>& stop_requested_;
+    double grace_;
+    std::optional<Clock::time_point> asked_;
+};
+
 } // namespace
 
 struct Run::Impl {
@@ -134,6 +153,7 @@ struct Run::Impl {
     std::optional<Simulator> sim;
     std::optional<RunWriter> writer;
     std::vector<std::unique_ptr<Sampler>> extra;
+    double stop_grace = 10;
 
     // The run file's own samplers, in the order they see a shared sample time.
     std::vector<std::unique_ptr<Sampler>> own_samplers() {
@@ -232,6 +252,10 @@ bool Run::resumed() const {
     return impl_->resumed;
 }
 
+void Run::set_stop_grace(double seconds) {
+    impl_->stop_grace = seconds;
+}
+
 void Run::add_sampler(std::unique_ptr<Sampler> sampler) {
     impl_->extra.push_back(std::move(sampler));
 }
@@ -256,6 +280,8 @@ RunOutcome Run::execute(const std::function<bool()>& stop_requested,
     RunOutcome outcome;
     const auto wall_start = std::chrono::steady_clock::now();
     const std::uint64_t collisions_at_start = sim.stats().collisions();
+    StopDeadline deadline(stop_requested, run.stop_grace);
+    sim.set_abandon_check(&StopDeadline::passed, &deadline);
     try {
         const LoopEnd end = run_loop(trajectory, samplers, run.log, options);
         outcome.kind =
@@ -265,6 +291,13 @@ RunOutcome Run::execute(const std::function<bool()>& stop_requested,
         // The last state, saved where it can be continued from: at the end's boundary.
         sim.advance_to(sim.boundary_at_or_after(sim.time()));
         run.save_checkpoint();
+    } catch (const RunAbandoned&) {
+        // The state between boundaries cannot be continued exactly: the file's last
+        // checkpoint is the one to resume from.
+        outcome.kind = RunOutcome::Kind::Stopped;
+        outcome.between_checkpoints = true;
+        outcome.time = sim.time();
+        outcome.counts = sim.counts();
     } catch (const RunError& error) {
         // The state between boundaries cannot be continued exactly; the last checkpoint
         // stays the one to resume from.
@@ -273,12 +306,13 @@ RunOutcome Run::execute(const std::function<bool()>& stop_requested,
         outcome.time = sim.time();
         outcome.counts = sim.counts();
     }
+    sim.set_abandon_check(nullptr, nullptr);
     outcome.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     outcome.collisions = sim.stats().collisions() - collisions_at_start;
     outcome.checkpoint_time = run.writer->checkpoint_time();
     // A failed run's last checkpoint holds its counts; the file may have no room for more.
-    if (outcome.kind != RunOutcome::Kind::Failed)
+    if (outcome.kind != RunOutcome::Kind::Failed && !outcome.between_checkpoints)
         run.writer->write_event_stats(sim.stats(), outcome.wall_seconds);
     for (Sampler* s : samplers)
         for (std::string& file : s->finish())

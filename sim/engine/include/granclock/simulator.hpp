@@ -90,6 +90,12 @@ class Simulator {
     using HoleCrossingObserver = void (*)(const HoleCrossing&, void* user);
     void set_hole_crossing_observer(HoleCrossingObserver observer, void* user);
 
+    // Polled every 65 536 events; when it returns true, advance_to and advance_events
+    // throw RunAbandoned between two events. The simulator cannot go on after that: a
+    // stop that cannot wait for the next rebase boundary. Null by default.
+    using AbandonCheck = bool (*)(void* user);
+    void set_abandon_check(AbandonCheck check, void* user);
+
   private:
     struct Impl;
     explicit Simulator(std::unique_ptr<Impl> impl);

@@ -21,6 +21,7 @@ struct RunOutcome {
     double time = 0;                // simulated time the loop reached (the end, or the stop)
     Counts counts;                  // the populations then
     double checkpoint_time = -1;    // the last checkpoint in the file; -1: none
+    bool between_checkpoints = false; // stopped where it was, past the stop grace
     double wall_seconds = 0;        // of this session
     std::uint64_t collisions = 0;   // of this session
     std::vector<std::string> files; // what the samplers wrote beside the run file
@@ -49,6 +50,11 @@ class Run {
 
     // Pictures and other samplers beyond the run file's own, captured after those.
     void add_sampler(std::unique_ptr<Sampler> sampler);
+
+    // After a stop request the run goes on to the next rebase boundary to save its state
+    // there, for at most this much wall time (default 10 s); past it, it stops where it
+    // is and keeps the file's last checkpoint (RunOutcome::between_checkpoints).
+    void set_stop_grace(double seconds);
 
     // Runs to the scene's output.duration. The file is renamed to path() only when the
     // run finished; a stopped or failed run stays resumable in its .partial file.

@@ -17,4 +17,11 @@ class RunError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// A run given up between two rebase boundaries, on request (a stop that could not wait
+// for the next boundary): its last checkpoint is what it resumes from.
+class RunAbandoned : public RunError {
+  public:
+    using RunError::RunError;
+};
+
 } // namespace granclock
