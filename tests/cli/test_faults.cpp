@@ -228,3 +228,24 @@ TEST_CASE("a full disk stops the run at a complete checkpoint, and none leaves n
                      {"the disk is full", "nothing was written"});
     CHECK(std::filesystem::is_empty(tiny.file("")));
 }
+
+TEST_CASE("every writer meets a full disk with an error and leaves no file there", "[cli]") {
+    const SmallDisk disk("full", "16k");
+    if (!disk.mounted()) {
+        WARN("not run: mounting a small tmpfs needs root");
+        return;
+    }
+    const std::string run = ci_run();
+    for (const std::string& args :
+         {"model field '" + ci_scene() + "' --out '" + disk.file("field.h5") + "'",
+          "export '" + run + "' --h5md '" + disk.file("frames.h5md") + "'",
+          "export '" + run + "' --xyz '" + disk.file("frames.xyz") + "'",
+          "plot '" + run + "' --counts '" + disk.file("counts.png") + "'"}) {
+        INFO(args);
+        const Result r = run_granclock(args);
+        INFO(r.out << r.err);
+        CHECK(r.exit_code == 1);
+        CHECK(r.out.find("wrote") == std::string::npos);
+        CHECK(std::filesystem::is_empty(disk.file("")));
+    }
+}

@@ -67,8 +67,7 @@ void write_extended_xyz(const RunReader& run, const std::string& path) {
 void write_h5md(const RunReader& run, const std::string& path) {
     const RunHeader& header = run.header();
     const auto n = static_cast<hsize_t>(header.species.size());
-    write_atomically(path, [&](const std::string& partial) {
-        const h5::Group root = h5::Group::create_file(partial);
+    h5::write_file_atomically(path, [&](const h5::Group& root) {
         const h5::Group h5md = root.create_group("h5md");
         h5md.set_numbers<std::int32_t>("version", {1, 1});
         h5md.create_group("author").set_text("name", "granclock");

@@ -24,8 +24,7 @@ void write_parameters(const h5::Group& group, const FluxModel& model) {
 }
 
 void with_hdf5_file(const std::string& path, const std::function<void(const h5::Group&)>& fill) {
-    write_atomically(path,
-                     [&](const std::string& partial) { fill(h5::Group::create_file(partial)); });
+    h5::write_file_atomically(path, fill);
 }
 
 // The four fractions of a trajectory as columns.

@@ -1,5 +1,6 @@
 #include "granclock/hdf5_wrap.hpp"
 
+#include "granclock/atomic_file.hpp"
 #include "granclock/disk_space.hpp"
 #include "granclock/errors.hpp"
 
@@ -208,6 +209,20 @@ Group Group::create_file(const std::string& path) {
     return Group(own(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
                      path, "/", "cannot create the file"),
                  path, "/");
+}
+
+void write_file_atomically(const std::string& path,
+                           const std::function<void(const Group& root)>& fill) {
+    write_atomically(path, [&](const std::string& partial) {
+        {
+            const Group root = Group::create_file(partial);
+            fill(root);
+            root.flush_file();
+        }
+        if (H5Fis_hdf5(partial.c_str()) <= 0)
+            throw RunError(partial + ": the file did not read back after writing");
+        Group::open_file(partial, false);
+    });
 }
 
 Group Group::open_file(const std::string& path, bool writable) {

@@ -302,8 +302,7 @@ void write_results_table(const Sweep& sweep, const std::vector<PointResult>& res
     const Table grid = cell_table(cells);
     points.write_csv(sweep.folder + "/results.csv");
     grid.write_csv(sweep.folder + "/cells.csv");
-    write_atomically(sweep.folder + "/results.h5", [&](const std::string& partial) {
-        const h5::Group file = h5::Group::create_file(partial);
+    h5::write_file_atomically(sweep.folder + "/results.h5", [&](const h5::Group& file) {
         file.set_text("sweep_file", sweep.file);
         file.set_text("scene", sweep.scene);
         points.write_h5(file.create_group("points"));

@@ -9,6 +9,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -86,6 +87,13 @@ class Group {
     std::string file_;
     std::string path_;
 };
+
+// Writes the HDF5 file `path` under its partial name (granclock/atomic_file.hpp) and
+// renames it only when whole: `fill` writes into the root; the file is then flushed, so
+// that a full disk fails here and not silently when the file closes, closed, and opened
+// again to check that it reads. On failure no file is left at `path` and it throws.
+void write_file_atomically(const std::string& path,
+                           const std::function<void(const Group& root)>& fill);
 
 // How a dataset of rows is stored: chunks of `chunk_rows` rows, optionally
 // deflate-compressed (with the shuffle filter, which helps floats compress).
