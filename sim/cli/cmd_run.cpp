@@ -133,6 +133,8 @@ Run prepare_resume(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>&
 
 // Where a stopped or failed run can be continued from, for the one line that ends it.
 std::string resume_hint(const Run& run, const RunOutcome& outcome) {
+    if (outcome.damaged)
+        return run.path() + ".partial is damaged and cannot be continued; run the scene again";
     if (outcome.checkpoint_time < 0) return "no checkpoint was written";
     char hint[64];
     std::snprintf(hint, sizeof hint, "the checkpoint at t = %.1f", outcome.checkpoint_time);

@@ -135,3 +135,25 @@ TEST_CASE("a bit flipped anywhere is detected or changes nothing that is read", 
     CHECK(detected > 100);
     CHECK(detected + harmless == 200);
 }
+
+TEST_CASE("a resume reads what it keeps first, and refuses damage saying what can be saved",
+          "[runfile]") {
+    const test::ScratchFolder folder;
+    for (const char* dataset : {"/frames/positions", "/counts/left", "/energy/time"}) {
+        INFO(dataset);
+        const std::string path = write_run(folder, "run.h5");
+        const auto size_before = std::filesystem::file_size(path);
+        const haddr_t chunk = first_chunk_address(path, dataset);
+        if (chunk == HADDR_UNDEF) continue; // no samples stored: nothing to damage
+        flip_bit(path, chunk + 5, 2);
+        test::captured_stderr([&] {
+            CHECK_THROWS_WITH(RunWriter::resume(path), Contains(dataset) && Contains("damaged") &&
+                                                           Contains("run the scene again"));
+            CHECK_THROWS_AS(RunWriter::resume(path), InputError);
+        });
+        // The finished file is left as it was, and the refused copy is gone.
+        CHECK_FALSE(std::filesystem::exists(path + ".partial"));
+        CHECK(std::filesystem::file_size(path) == size_before);
+        std::filesystem::remove(path);
+    }
+}

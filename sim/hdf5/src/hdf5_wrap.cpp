@@ -161,8 +161,8 @@ void fail(const std::string& file, const std::string& object, const std::string&
     if (failure.size_limit)
         throw RunError(file + ": the file size limit of this process is reached");
     if (failure.checksum)
-        throw RunError(file + ": " + object +
-                       ": damaged: its checksum does not match what was written");
+        throw DamagedFile(file + ": " + object +
+                          ": damaged: its checksum does not match what was written");
     throw RunError(file + ": " + object + ": " + what +
                    (failure.innermost.empty() ? "" : " (" + failure.innermost + ")"));
 }
@@ -565,7 +565,22 @@ void Dataset::read_raw(void* out, hsize_t first, hsize_t count, hid_t type) cons
     check(H5Dread(handle_.get(), type, memory_space.get(), file_space.get(), H5P_DEFAULT, out),
           file_, path_, "cannot read rows");
     if (holds_pattern(out, count * row_size(), H5Tget_size(type)))
-        fail("damaged: part of it is missing from the file's index");
+        throw DamagedFile(file_ + ": " + path_ +
+                          ": damaged: part of it is missing from the file's "
+                          "index");
+}
+
+void Dataset::read_through() const {
+    if (shape_.empty() || rows() == 0) return;
+    Handle stored = own(H5Dget_type(handle_.get()), H5Tclose, file_, path_, "cannot read its type");
+    Handle native = own(H5Tget_native_type(stored.get(), H5T_DIR_ASCEND), H5Tclose, file_, path_,
+                        "cannot read its type");
+    const std::size_t row_bytes = row_size() * H5Tget_size(native.get());
+    const hsize_t block =
+        std::max<hsize_t>(1, (std::size_t{1} << 22) / std::max<std::size_t>(1, row_bytes));
+    std::vector<unsigned char> buffer(block * row_bytes);
+    for (hsize_t first = 0; first < rows(); first += block)
+        read_raw(buffer.data(), first, std::min(block, rows() - first), native.get());
 }
 
 } // namespace granclock::h5

@@ -303,6 +303,7 @@ RunOutcome Run::execute(const std::function<bool()>& stop_requested,
         // stays the one to resume from.
         outcome.kind = RunOutcome::Kind::Failed;
         outcome.failure = error.what();
+        outcome.damaged = dynamic_cast<const DamagedFile*>(&error) != nullptr;
         outcome.time = sim.time();
         outcome.counts = sim.counts();
     }

@@ -58,6 +58,11 @@ class Series {
     hsize_t samples() const;
     // Drops the samples later than `time`.
     void truncate_after(double time);
+    // Reads every column through once (h5::Dataset::read_through).
+    void read_through() const {
+        for (const h5::Dataset& column : columns_)
+            column.read_through();
+    }
 
   private:
     explicit Series(std::vector<h5::Dataset> columns) : columns_(std::move(columns)) {}

@@ -302,6 +302,20 @@ RunWriter RunWriter::resume(const std::string& path) {
     for (Series* series : {&counts, &energy, &frames})
         series->truncate_after(resumed_at);
     if (crossings) crossings->truncate_after(resumed_at);
+    // What the continued run keeps is read once: damage refuses the resume now, rather
+    // than going into the finished file or failing the run later.
+    try {
+        for (const Series* series : {&counts, &energy, &frames})
+            series->read_through();
+        if (crossings) crossings->read_through();
+    } catch (const DamagedFile& damage) {
+        if (source == path) discard_file(impl->partial_file); // the copy made here
+        throw InputError(std::string(damage.what()) +
+                         "; the run cannot be continued from this file. Frames outside the "
+                         "damage still draw (granclock render --still); to go on, run the "
+                         "scene again from its start: the file stores it "
+                         "(h5dump -d /scene_text)");
+    }
     root.flush_file();
     impl->last_checkpoint = resumed_at;
     impl->file.emplace(Impl::OpenFile{std::move(root), std::move(counts), std::move(energy),

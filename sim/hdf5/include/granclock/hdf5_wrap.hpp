@@ -145,6 +145,9 @@ class Dataset {
     std::vector<T> read_all() const {
         return read<T>(0, rows());
     }
+    // Reads every row once, 4 MiB at a time, and keeps nothing: a damaged chunk throws
+    // DamagedFile (its checksum, or the chunk index's loss).
+    void read_through() const;
 
   private:
     Dataset(Handle handle, std::string file, std::string path);

@@ -17,6 +17,13 @@ class RunError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// A file whose stored bytes are not what was written (a checksum that does not match, a
+// chunk its index lost): what is damaged cannot be continued or trusted.
+class DamagedFile : public RunError {
+  public:
+    using RunError::RunError;
+};
+
 // A run given up between two rebase boundaries, on request (a stop that could not wait
 // for the next boundary): its last checkpoint is what it resumes from.
 class RunAbandoned : public RunError {
