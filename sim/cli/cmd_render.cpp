@@ -71,6 +71,25 @@ void add_draw_options(CLI::App* sub, DrawArgs& args) {
         ->check(one_line());
 }
 
+// A --set key that `reader` has not read, among those `checked` picks, is refused: the
+// stored scene's other keys (the simulation's) are not the renderer's to change.
+void refuse_unread(const SceneReader& reader, bool (*checked)(const std::string&)) {
+    for (const std::string& key : reader.unread_overrides())
+        if (checked(key))
+            throw InputError("--set " + key + ": not a key the renderer reads (it reads " +
+                             "[camera], [colours], [stills] and, for a movie, [movie]; " +
+                             "a simulation key changes only with a new run, granclock run)");
+}
+
+// Pictures that are not a movie: a [movie] key would do nothing.
+void refuse_movie_sets(const std::vector<std::string>& sets) {
+    for (const std::string& set : sets)
+        if (set.starts_with("movie."))
+            throw InputError("--set " + set +
+                             ": a [movie] key does nothing for a still, a strip "
+                             "or check-frame; use it with render --movie");
+}
+
 // The run's own render keys with --set applied, then the flags on top.
 render::RenderOptions options_for(const RunReader& run, const DrawArgs& args) {
     std::vector<std::string> overrides = args.sets;
@@ -78,6 +97,8 @@ render::RenderOptions options_for(const RunReader& run, const DrawArgs& args) {
     if (!args.colour_by.empty()) overrides.push_back("colours.by=" + args.colour_by);
     SceneReader reader(run.header().scene_text, args.run_file + " (scene)", overrides);
     render::RenderOptions options = render::read_render_options(reader);
+    // [movie] keys are the movie's, checked where it reads them.
+    refuse_unread(reader, [](const std::string& key) { return !key.starts_with("movie."); });
     if (!args.size.empty()) std::tie(options.width, options.height) = parse_size(args.size);
     if (args.samples != 0) options.samples = args.samples;
     return options;
@@ -182,6 +203,7 @@ MovieSettings movie_settings_for(const RunReader& run, const RenderArgs& args) {
     SceneReader reader(run.header().scene_text, args.run_file + " (scene)", args.sets);
     MovieSettings settings =
         read_movie_settings(reader, "media/" + run.header().scene.name + ".mp4");
+    refuse_unread(reader, [](const std::string& key) { return key.starts_with("movie."); });
     MovieOverrides overrides = args.movie;
     if (!args.size.empty()) std::tie(overrides.width, overrides.height) = parse_size(args.size);
     if (args.orbit) overrides.orbit_panel = true;
@@ -236,6 +258,7 @@ int render_command(const RenderArgs& args) {
         throw InputError("render: give one of --still, --strip (or --times) or --movie");
     if (args.out.empty()) throw InputError("render: --still and --strip need --out FILE.png");
     require_extension("--out", args.out, args.still.empty() ? "a strip" : "a still", {".png"});
+    refuse_movie_sets(args.sets);
     require_separate_outputs({{"run file", args.run_file}}, {{"--out", args.out}});
     RunFrames stored(args.run_file);
     const render::RenderOptions options = options_for(stored.run(), args);
@@ -270,6 +293,7 @@ int render_command(const RenderArgs& args) {
 }
 
 int check_frame_command(const CheckArgs& args) {
+    refuse_movie_sets(args.sets);
     const Image reference = read_png(args.reference);
     RunFrames stored(args.run_file);
     render::RenderOptions options = options_for(stored.run(), args);

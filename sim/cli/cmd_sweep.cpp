@@ -139,18 +139,23 @@ void register_sweep(CLI::App& app, Command& chosen) {
                              ->check(CLI::NonNegativeNumber);
     CLI::Option* slurm =
         sweep->add_flag("--slurm", flags->slurm, "submit the points left as one Slurm job array");
-    sweep->add_option("--partition", flags->slurm_options.partition, "Slurm partition");
-    sweep->add_option("--time", flags->slurm_options.time_limit,
-                      "Slurm time limit of each array task, e.g. 02:00:00");
+    sweep->add_option("--partition", flags->slurm_options.partition, "Slurm partition")
+        ->needs(slurm);
+    sweep
+        ->add_option("--time", flags->slurm_options.time_limit,
+                     "Slurm time limit of each array task, e.g. 02:00:00")
+        ->needs(slurm);
     sweep
         ->add_option(
             "--sbatch-option", flags->slurm_options.extra,
             "a further sbatch option for the job script, e.g. --sbatch-option=--account=phys")
-        ->check(one_line());
-    CLI::Option* status = sweep->add_flag(
-        "--status", flags->status,
-        "where the sweep stands (its job array, if submitted); gathers the table of "
-        "the points done");
+        ->check(one_line())
+        ->needs(slurm);
+    CLI::Option* status = sweep
+                              ->add_flag("--status", flags->status,
+                                         "where the sweep stands (its job array, if submitted); "
+                                         "gathers the table of the points done")
+                              ->excludes(point);
     CLI::Option* dry_run =
         sweep->add_flag("--dry-run", flags->dry_run,
                         "print the job script (with --slurm) or the worker commands, run nothing");

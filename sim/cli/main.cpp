@@ -57,6 +57,14 @@ int main(int argc, char** argv) {
                      suggestion(app, argc, argv).c_str());
         return 2;
     }
+    if (!chosen && !app.remaining().empty()) {
+        // "granclock -- run": what follows "--" is no subcommand, and the default scene
+        // must not run in its place.
+        std::fprintf(stderr, "granclock: error: \"--\" ends the flags, so what follows it is "
+                             "no subcommand; give the subcommand first, e.g. granclock run "
+                             "SCENE\n");
+        return 2;
+    }
     try {
         return chosen ? chosen() : cli::run_default_scene();
     } catch (const InputError& e) {

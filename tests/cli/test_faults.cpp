@@ -151,6 +151,21 @@ TEST_CASE("bad input is refused before any work, with one line naming what is wr
          {"--h5md", "overwrite the run file"}},
         {"plot '" + own_run + "' --counts '" + own_run + "'", {"--counts", "overwrite"}},
         {"plot '" + own_run + "' --counts x.png --orbit ./x.png", {"--orbit", "the same file"}},
+        // Keys and words taken before and ignored, or worse.
+        {"render '" + run + "' --still t=10 --out x.png --set small.radius=3",
+         {"small.radius", "not a key the renderer reads"}},
+        {"render '" + run + "' --still t=10 --out x.png --set colours.smal=1", {"colours.smal"}},
+        {"render '" + run + "' --still t=10 --out x.png --set movie.fps=10",
+         {"movie.fps", "does nothing for a still"}},
+        {"check-frame '" + run + "' --frame 1 --reference x.png --set large.count=3",
+         {"large.count", "not a key the renderer reads"}},
+        {"run --set 'small={radius=1}'", {"small", "one at a time"}},
+        {"-- run", {"\"--\"", "no subcommand"}},
+        {"sweep '" + std::string(GRANCLOCK_SOURCE_DIR) +
+             "/scenes/ci-sweep.toml' --status --point 0",
+         {"--point", "--status"}},
+        {"sweep '" + std::string(GRANCLOCK_SOURCE_DIR) + "/scenes/ci-sweep.toml' --partition x",
+         {"--partition", "--slurm"}},
         // Flags that did nothing in their combination, silently.
         {"run --resume '" + run + "' --out x.h5", {"--out", "--resume"}},
         {"run --codec ffv1", {"--codec", "--movie"}},

@@ -43,6 +43,7 @@ struct SceneReader::Impl {
     std::set<std::string> read_keys;
     std::set<std::string> skipped_tables;
     std::map<std::string, std::string> unread_reasons;
+    std::vector<std::string> override_keys; // of the --set assignments, in order
 };
 
 namespace {
@@ -83,6 +84,10 @@ void apply_override(toml::table& root, const std::string& assignment) {
         throw InputError("--set " + assignment + ": expected key=value, e.g. drive.vb=0.8");
     const std::string key = assignment.substr(0, eq);
     toml::table parsed = parse_override_value(assignment.substr(eq + 1));
+    if (parsed.get("v")->is_table())
+        throw InputError("--set " + assignment + ": a table would replace the whole [" + key +
+                         "] of the scene; set its keys one at a time, e.g. --set " + key +
+                         ".radius=1");
 
     toml::table* table = &root;
     std::size_t start = 0;
@@ -121,8 +126,17 @@ SceneReader::SceneReader(const std::string& text, std::string source,
                          std::to_string(where.column) +
                          ": not valid TOML: " + std::string(e.description()));
     }
-    for (const auto& assignment : overrides)
+    for (const auto& assignment : overrides) {
         apply_override(impl_->table, assignment);
+        impl_->override_keys.push_back(assignment.substr(0, assignment.find('=')));
+    }
+}
+
+std::vector<std::string> SceneReader::unread_overrides() const {
+    std::vector<std::string> unread;
+    for (const std::string& key : impl_->override_keys)
+        if (impl_->read_keys.count(key) == 0) unread.push_back(key);
+    return unread;
 }
 
 SceneReader SceneReader::from_file(const std::string& path,

@@ -66,6 +66,9 @@ class SceneReader {
     InputError error(const std::string& key, const std::string& message) const;
 
     const std::string& source() const { return source_; }
+    // The keys of the overrides that nothing has read so far: for a command that reads
+    // only some tables of a stored scene, and so cannot finish() it.
+    std::vector<std::string> unread_overrides() const;
     // The scene text with the overrides applied, as TOML (stored in run files).
     std::string resolved_text() const;
 
