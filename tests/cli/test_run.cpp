@@ -41,15 +41,18 @@ TEST_CASE("granclock run writes a complete, readable run file", "[cli]") {
 
 namespace {
 
-// The scene of the resume tests: long enough (about a second) to be stopped on the way.
+// The scene of the resume tests: long enough to be stopped on the way. Each stop is set
+// off by the run itself, its file grown to a given size, not by a clock: the tests hold
+// for an engine or a machine of any speed.
 constexpr double kLongDuration = 24000;
 const std::string kLongRun =
     " --quiet --set output.duration=" + std::to_string(static_cast<int>(kLongDuration)) +
     " --set output.checkpoint_interval=20";
 
-// Starts `granclock run` in its own process and sends it `signal` once it has run for
-// `delay` after its file appeared; returns its exit status.
-int run_and_signal(const std::string& out, int signal, std::chrono::milliseconds delay) {
+// Starts `granclock run` in its own process and sends it `signal` once its partial file
+// holds `bytes` (the run's samples reach the file at each checkpoint); returns its exit
+// status.
+int run_and_signal(const std::string& out, int signal, std::uintmax_t bytes) {
     const pid_t child = fork();
     REQUIRE(child >= 0);
     if (child == 0) {
@@ -59,17 +62,25 @@ int run_and_signal(const std::string& out, int signal, std::chrono::milliseconds
         _exit(127);
     }
     const auto partial = out + ".partial";
-    for (int k = 0; k < 1000 && !std::filesystem::exists(partial); ++k)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    std::this_thread::sleep_for(delay);
+    std::error_code missing;
+    while (std::filesystem::file_size(partial, missing) < bytes || missing) {
+        if (waitpid(child, nullptr, WNOHANG) == child) FAIL("the run ended before its stop");
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
     kill(child, signal);
     int status = 0;
     waitpid(child, &status, 0);
     return status;
 }
 
-void run_and_kill(const std::string& out) {
-    const int status = run_and_signal(out, SIGKILL, std::chrono::milliseconds(600));
+// A size the file of the run of kLongRun passes a `share` of the way through.
+std::uintmax_t size_on_the_way(const std::string& whole, double share) {
+    return static_cast<std::uintmax_t>(share *
+                                       static_cast<double>(std::filesystem::file_size(whole)));
+}
+
+void run_and_kill(const std::string& out, std::uintmax_t bytes) {
+    const int status = run_and_signal(out, SIGKILL, bytes);
     REQUIRE(WIFSIGNALED(status)); // killed, not finished
 }
 
@@ -93,7 +104,7 @@ TEST_CASE("a killed run resumed from its file ends as the uninterrupted run", "[
     REQUIRE(
         run_granclock("run '" + ci_scene() + "'" + kLongRun + " --out '" + whole + "'").exit_code ==
         0);
-    run_and_kill(killed);
+    run_and_kill(killed, size_on_the_way(whole, 0.4));
 
     REQUIRE_FALSE(std::filesystem::exists(killed));
     double stopped = 0;
@@ -153,29 +164,22 @@ TEST_CASE("SIGINT and SIGTERM at any moment, then --resume, give the uninterrupt
     REQUIRE(
         run_granclock("run '" + ci_scene() + "'" + kLongRun + " --out '" + whole + "'").exit_code ==
         0);
-    std::mt19937 pick(2026); // a dozen moments, the same in every test run
-    int stops = 0;
-    for (int k = 0; k < 12; ++k) {
+    std::mt19937 pick(2026); // eight moments, the same in every test run
+    for (int k = 0; k < 8; ++k) {
         const int signal = k % 2 ? SIGTERM : SIGINT;
-        const auto delay = std::chrono::milliseconds(20 + pick() % 700);
+        const double share = 0.02 + 0.6 * static_cast<double>(pick() % 1000) / 1000;
         const std::string stopped = in_scratch("stopped-" + std::to_string(k) + ".h5");
-        INFO((signal == SIGINT ? "SIGINT" : "SIGTERM") << " after " << delay.count() << " ms");
-        const int status = run_and_signal(stopped, signal, delay);
-        // Stopped cleanly at the next boundary (exit 1, state saved), or already done.
+        INFO((signal == SIGINT ? "SIGINT" : "SIGTERM") << " at " << share << " of the file");
+        const int status = run_and_signal(stopped, signal, size_on_the_way(whole, share));
+        // Stopped cleanly at the next boundary: exit 1, its state saved.
         REQUIRE(WIFEXITED(status));
-        if (WEXITSTATUS(status) == 1) {
-            ++stops;
-            REQUIRE_FALSE(std::filesystem::exists(stopped));
-            const Result resumed = run_granclock("run --quiet --resume '" + stopped + "'");
-            INFO(resumed.err);
-            REQUIRE(resumed.exit_code == 0);
-        } else {
-            REQUIRE(WEXITSTATUS(status) == 0);
-        }
+        REQUIRE(WEXITSTATUS(status) == 1);
+        REQUIRE_FALSE(std::filesystem::exists(stopped));
+        const Result resumed = run_granclock("run --quiet --resume '" + stopped + "'");
+        INFO(resumed.err);
+        REQUIRE(resumed.exit_code == 0);
         require_same_run(whole, stopped);
     }
-    // The run takes about a second; the signals come within 0.72 s of its start.
-    CHECK(stops >= 8);
 }
 
 TEST_CASE("output intervals do not change the trajectory", "[cli]") {
