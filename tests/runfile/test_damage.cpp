@@ -8,7 +8,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <functional>
 #include <random>
 
 using namespace granclock;
@@ -154,6 +156,65 @@ TEST_CASE("a resume reads what it keeps first, and refuses damage saying what ca
         // The finished file is left as it was, and the refused copy is gone.
         CHECK_FALSE(std::filesystem::exists(path + ".partial"));
         CHECK(std::filesystem::file_size(path) == size_before);
+        std::filesystem::remove(path);
+    }
+}
+
+TEST_CASE("contents no run writes are refused on reading, though their checksums hold",
+          "[runfile]") {
+    const test::ScratchFolder folder;
+    const RunHeader header = test::make_header();
+    const std::size_t particles = header.species.size();
+    struct Forgery {
+        const char* what;
+        std::function<void(RunWriter&)> write;
+        std::function<void(const RunReader&)> read;
+        const char* named;
+    };
+    const auto frame_at = [&](double t, float x) {
+        FrameData frame;
+        frame.time = t;
+        frame.positions.assign(3 * particles, x);
+        return frame;
+    };
+    const std::vector<Forgery> forgeries = {
+        {"a negative population",
+         [](RunWriter& w) {
+             w.append_counts({1, {-1, 0}, {31, 6}});
+         },
+         [](const RunReader& r) { r.counts(); }, "-1 left"},
+        {"more spheres than the scene has",
+         [](RunWriter& w) {
+             w.append_counts({1, {30, 1}, {1, 5}});
+         },
+         [](const RunReader& r) { r.counts(); }, "30 small spheres"},
+        {"decreasing times",
+         [](RunWriter& w) {
+             w.append_counts(test::make_counts(2));
+             w.append_counts(test::make_counts(1));
+         },
+         [](const RunReader& r) { r.counts(); }, "sample 1 has the time 1"},
+        {"a NaN coordinate", [&](RunWriter& w) { w.append_frame(frame_at(1, std::nanf(""))); },
+         [](const RunReader& r) { r.frame(0); }, "not a finite number"},
+        {"a species code other than 0 and 1",
+         [](RunWriter& w) {
+             w.append_crossing({1, 2, 0});
+         },
+         [](const RunReader& r) { r.crossings(); }, "species 2"},
+    };
+    for (const Forgery& f : forgeries) {
+        INFO(f.what);
+        const std::string path = folder.file("forged.h5");
+        {
+            RunWriter writer = RunWriter::create(path, header);
+            f.write(writer);
+            writer.write_checkpoint(test::make_state(particles, 10, 1));
+            writer.finish();
+        }
+        const RunReader reader(path);
+        CHECK_THROWS_WITH(f.read(reader),
+                          Contains(path) && Contains(f.named) && Contains("no run writes that"));
+        CHECK_THROWS_AS(f.read(reader), InputError);
         std::filesystem::remove(path);
     }
 }

@@ -161,7 +161,7 @@ TEST_CASE("resume drops the samples after the checkpoint and appends after it", 
     CHECK(resumed.final_path() == path);
     CHECK(resumed.header().scene_text == test::make_header().scene_text);
     for (int t = 51; t <= 60; ++t) {
-        resumed.append_counts({double(t), {-t, 0}, {0, 0}});
+        resumed.append_counts({double(t), {0, 6}, {30, 0}});
         resumed.append_energy({double(t), 3.0, 4.0});
         if (t % 10 == 0) resumed.append_frame(make_frame(t, 1000 + t));
     }
@@ -173,8 +173,10 @@ TEST_CASE("resume drops the samples after the checkpoint and appends after it", 
     for (int t = 0; t <= 60; ++t) {
         INFO("t = " << t);
         CHECK(counts[t].time == t);
-        // After the checkpoint only the resumed run's samples (marked by negative counts).
-        CHECK((counts[t].left[0] < 0) == (t > checkpoint_time));
+        // After the checkpoint only the resumed run's samples (marked: every large sphere
+        // left, every small one right, which make_counts gives at no time up to 100).
+        const bool marked = counts[t].left[kSmall] == 0 && counts[t].left[kLarge] == 6;
+        CHECK(marked == (t > checkpoint_time));
     }
     const std::vector<Energy> energies = reader.energies();
     REQUIRE(energies.size() == 61);

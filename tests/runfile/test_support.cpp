@@ -113,8 +113,9 @@ EngineState make_state(std::size_t particles, double time, unsigned seed) {
 }
 
 Counts make_counts(double time) {
+    // The test scene's 30 small and 6 large spheres, split anew at each time.
     const int i = static_cast<int>(time * 4);
-    return Counts{time, {i % 380, i % 20}, {380 - i % 380, 20 - i % 20}};
+    return Counts{time, {i % 31, i % 7}, {30 - i % 31, 6 - i % 7}};
 }
 
 namespace {

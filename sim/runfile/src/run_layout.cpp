@@ -167,6 +167,27 @@ void write_duration(const h5::Group& root, RunHeader& header, double duration) {
     root.open_group("parameters").set_number("output.duration", duration);
 }
 
+namespace {
+
+// /particles/species as a run writes it: codes 0 and 1, as many of each as the scene has.
+void check_species(const h5::Group& root, const RunHeader& header) {
+    int counted[2] = {0, 0};
+    for (const std::uint8_t s : header.species) {
+        if (s != kSmall && s != kLarge)
+            throw InputError(root.file() + ": /particles/species: the code " + std::to_string(s) +
+                             " (0 small, 1 large); no run writes that");
+        ++counted[s];
+    }
+    for (int s : {kSmall, kLarge})
+        if (counted[s] != header.scene.system.species[s].count)
+            throw InputError(root.file() + ": /particles/species: " + std::to_string(counted[s]) +
+                             (s == kSmall ? " small" : " large") + " spheres, the scene " +
+                             std::to_string(header.scene.system.species[s].count) +
+                             "; no run writes that");
+}
+
+} // namespace
+
 RunHeader read_header(const h5::Group& root) {
     RunHeader header;
     header.program_version = root.text("program_version");
@@ -177,6 +198,7 @@ RunHeader read_header(const h5::Group& root) {
     header.scene = read_scene(reader);
     header.species =
         h5::Dataset::open(root.open_group("particles"), "species").read_all<std::uint8_t>();
+    check_species(root, header);
     return header;
 }
 

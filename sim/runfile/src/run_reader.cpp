@@ -3,6 +3,8 @@
 #include "granclock/runfile.hpp"
 #include "run_layout.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
@@ -27,6 +29,37 @@ std::string existing_run_file(const std::string& path) {
     const std::string partial = partial_path(path);
     if (std::filesystem::exists(partial)) return partial;
     throw InputError(path + ": no such run file");
+}
+
+// Contents no run writes, though their checksums hold: a file made or altered by hand.
+[[noreturn]] void refuse(const std::string& file, const std::string& object,
+                         const std::string& what) {
+    throw InputError(file + ": " + object + ": " + what + "; no run writes that");
+}
+
+// Sample k's time must be a number later than the sample before (or, `strictly` false,
+// not earlier).
+void check_time_order(const std::string& file, const char* object, const std::vector<double>& t,
+                      bool strictly) {
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        const bool ordered = k == 0 || (strictly ? t[k] > t[k - 1] : t[k] >= t[k - 1]);
+        if (!std::isfinite(t[k]) || !ordered)
+            refuse(file, object,
+                   "sample " + std::to_string(k) + " has the time " + std::to_string(t[k]) +
+                       (k == 0 ? "" : ", after " + std::to_string(t[k - 1])));
+    }
+}
+
+void check_populations(const std::string& file, const RunHeader& header, std::size_t k,
+                       const Counts& c) {
+    for (int s : {kSmall, kLarge}) {
+        const int count = header.scene.system.species[s].count;
+        if (c.left[s] < 0 || c.right[s] < 0 || c.left[s] + c.right[s] != count)
+            refuse(file, "/counts",
+                   "sample " + std::to_string(k) + " holds " + std::to_string(c.left[s]) +
+                       " left and " + std::to_string(c.right[s]) + " right of the " +
+                       std::to_string(count) + (s == kSmall ? " small" : " large") + " spheres");
+    }
 }
 
 } // namespace
@@ -59,11 +92,13 @@ std::vector<Counts> RunReader::counts() const {
     const auto time = series.column(runfile::kCountTime).read<double>(0, n);
     const auto left = series.column(runfile::kCountLeft).read<std::int32_t>(0, n);
     const auto right = series.column(runfile::kCountRight).read<std::int32_t>(0, n);
+    check_time_order(impl_->file(), "/counts", time, true);
     std::vector<Counts> counts(n);
     for (std::size_t i = 0; i < n; ++i) {
         counts[i].time = time[i];
         counts[i].left = {left[2 * i], left[2 * i + 1]};
         counts[i].right = {right[2 * i], right[2 * i + 1]};
+        check_populations(impl_->file(), impl_->header, i, counts[i]);
     }
     return counts;
 }
@@ -85,7 +120,9 @@ std::size_t RunReader::frame_count() const {
 }
 
 std::vector<double> RunReader::frame_times() const {
-    return impl_->frames.column(runfile::kFrameTime).read<double>(0, frame_count());
+    auto times = impl_->frames.column(runfile::kFrameTime).read<double>(0, frame_count());
+    check_time_order(impl_->file(), "/frames", times, true);
+    return times;
 }
 
 FrameData RunReader::frame(std::size_t index) const {
@@ -98,6 +135,13 @@ FrameData RunReader::frame(std::size_t index) const {
     frame.time = frames.column(runfile::kFrameTime).read<double>(index, 1).front();
     frame.floor_height = frames.column(runfile::kFrameFloor).read<double>(index, 1).front();
     frame.positions = frames.column(runfile::kFramePositions).read<float>(index, 1);
+    const auto finite = [](double x) { return std::isfinite(x); };
+    if (!std::isfinite(frame.time) || !std::isfinite(frame.floor_height) ||
+        !std::all_of(frame.positions.begin(), frame.positions.end(), finite))
+        refuse(impl_->file(), "/frames",
+               "frame " + std::to_string(index) +
+                   " holds a time, floor or position that is not "
+                   "a finite number");
     return frame;
 }
 
@@ -122,9 +166,15 @@ std::vector<HoleCrossing> RunReader::crossings() const {
     const auto time = series.column(runfile::kCrossingTime).read<double>(0, n);
     const auto species = series.column(runfile::kCrossingSpecies).read<std::uint8_t>(0, n);
     const auto from = series.column(runfile::kCrossingFrom).read<std::uint8_t>(0, n);
+    check_time_order(impl_->file(), "/crossings", time, false);
     std::vector<HoleCrossing> crossings(n);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (species[i] > kLarge || from[i] > 1)
+            refuse(impl_->file(), "/crossings",
+                   "passage " + std::to_string(i) + " has species " + std::to_string(species[i]) +
+                       " and side " + std::to_string(from[i]) + " (0 or 1 each)");
         crossings[i] = {time[i], species[i], from[i]};
+    }
     return crossings;
 }
 
