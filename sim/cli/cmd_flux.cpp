@@ -143,7 +143,7 @@ void register_flux(CLI::App& app, Command& chosen) {
     cmd->add_option("--large-bin", a->large_bin, "bin width in N_2")->check(CLI::Range(1, 100000));
     cmd->add_option("--min-time", a->min_exposure,
                     "bins with less compartment-time are not shown nor fitted")
-        ->check(CLI::NonNegativeNumber);
+        ->check(finite_number(0));
     cmd->add_flag("--json", a->json, "print one JSON object");
 #ifdef GRANCLOCK_WITH_RENDER
     cmd->add_option("--plot", a->plot, "measured against model rates, log-log (.pdf, .svg, .png)");

@@ -62,7 +62,7 @@ void add_draw_options(CLI::App* sub, DrawArgs& args) {
     sub->add_option("run", args.run_file, "run file (.h5) with frames")->required();
     sub->add_option("--size", args.size, "picture size WIDTHxHEIGHT (default: [stills] keys)");
     sub->add_option("--samples", args.samples, "anti-aliasing samples per pixel: 1, 2, 4, 8 or 16")
-        ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+        ->check(one_line() & CLI::IsMember({1, 2, 4, 8, 16}));
     sub->add_option("--camera", args.camera, "camera preset")
         ->check(CLI::IsMember(render::camera_preset_names()));
     sub->add_option("--colour-by", args.colour_by, "sphere colours")

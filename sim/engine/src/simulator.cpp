@@ -793,8 +793,15 @@ bool Simulator::at_boundary() const {
 double Simulator::boundary_at_or_after(double t) const {
     if (impl_->at_boundary && t <= impl_->origin) return impl_->origin;
     double boundary = impl_->next_boundary();
+    const double step = impl_->options.rebase_interval;
+    // Boundary by boundary, as the rebases add them up, so that the answer is the very
+    // time the run will stop at. A target past a million of them (a sample interval of
+    // 1e300) is answered in one jump: no run gets there before it asks again from nearer.
+    constexpr double kWalkedSteps = 1e6;
+    if (t - boundary > kWalkedSteps * step)
+        return boundary + std::ceil((t - boundary) / step) * step;
     while (boundary < t)
-        boundary += impl_->options.rebase_interval;
+        boundary += step;
     return boundary;
 }
 

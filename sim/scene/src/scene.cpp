@@ -89,7 +89,7 @@ Drive read_drive(SceneReader& r) {
     d.kind = info.kind;
     for (const DriveParameter& p : info.parameters) {
         const std::string key(p.key);
-        d.*p.field = r.number(key, p.fallback, p.zero_allowed ? non_negative() : positive());
+        d.*p.field = r.number(key, p.fallback, {0.0, p.largest, !p.zero_allowed, false});
         if (d.*p.field != 0 && d.*p.field < p.smallest)
             throw r.error(key, "must be " + Range{p.smallest}.describe() +
                                    ": a shorter stroke makes no progress; " +
@@ -102,6 +102,10 @@ Drive read_drive(SceneReader& r) {
         if (r.has("drive.frequency") && r.has("drive.vb"))
             throw r.error("drive.frequency", "give drive.frequency or drive.vb, not both");
         info.derive(d);
+        if (d.vb > kFastestFloor)
+            throw r.error("drive.frequency", "gives V_b = " + std::to_string(d.vb) +
+                                                 " with this drive.amplitude; at most " +
+                                                 std::to_string(kFastestFloor) + " is allowed");
     }
     return d;
 }

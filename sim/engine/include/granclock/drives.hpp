@@ -24,6 +24,9 @@ class FloorDrive;
 // makes no progress. The vanishing stroke has its own exact drive (zero-amplitude).
 inline constexpr double kSmallestSinusoidStroke = 1e-3;
 inline constexpr double kSmallestLinearStroke = 1e-8;
+// The fastest floor: V_b = 100 runs the CI scene's 20 time units in 1.5 s at most, 1000 in
+// 5 to 10 s, and the paper's clock lies below 1.
+inline constexpr double kFastestFloor = 100;
 
 struct DriveParameter {
     std::string_view key; // full scene key, e.g. "drive.amplitude"
@@ -33,6 +36,9 @@ struct DriveParameter {
     // The least positive value allowed: below it a run makes no progress (a stroke so
     // short that the floor's turns come faster than its collisions). 0: none.
     double smallest = 0;
+    // The largest value allowed (the floor's speed: a gas heated far past it takes ever
+    // more events per time unit).
+    double largest = 1e300;
 };
 
 struct DriveInfo {

@@ -14,7 +14,7 @@ class SawToothFloor final : public PiecewiseLinearFloor {
 
 constexpr DriveParameter kParameters[] = {
     // V_b, the floor's rising speed in units of sqrt(4 g r1)
-    {"drive.vb", &Drive::vb, 0.72, false},
+    {"drive.vb", &Drive::vb, 0.72, false, 0, kFastestFloor},
     // A, the stroke; the period is A / v_b
     {"drive.amplitude", &Drive::amplitude, 0.1, false, kSmallestLinearStroke},
 };

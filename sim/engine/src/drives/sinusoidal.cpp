@@ -197,7 +197,7 @@ class SinusoidalFloor final : public FloorDrive {
 constexpr DriveParameter kParameters[] = {
     // V_b, the floor's peak speed A omega in units of sqrt(4 g r1); set by
     // drive.frequency when that is given
-    {"drive.vb", &Drive::vb, 0.72, false},
+    {"drive.vb", &Drive::vb, 0.72, false, 0, kFastestFloor},
     // A: the floor moves between 0 and 2A
     {"drive.amplitude", &Drive::amplitude, 0.1, false, kSmallestSinusoidStroke},
     // f = omega / 2 pi, cycles per sqrt(r1/g); 0 (the default): set by drive.vb

@@ -53,7 +53,7 @@ std::unique_ptr<FloorDrive> make_triangle(const System& s) {
 
 constexpr DriveParameter kParameters[] = {
     // V_b, the floor's speed up and down, in units of sqrt(4 g r1)
-    {"drive.vb", &Drive::vb, 0.72, false},
+    {"drive.vb", &Drive::vb, 0.72, false, 0, kFastestFloor},
     // A, the stroke (0: the limit of vanishing amplitude); the period is 2A / v_b
     {"drive.amplitude", &Drive::amplitude, 0.1, true, kSmallestLinearStroke},
 };

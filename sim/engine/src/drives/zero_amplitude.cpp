@@ -18,7 +18,7 @@ class ZeroAmplitudeFloor final : public FloorDrive {
 
 constexpr DriveParameter kParameters[] = {
     // V_b, the floor speed in units of sqrt(4 g r1)
-    {"drive.vb", &Drive::vb, 0.72, true},
+    {"drive.vb", &Drive::vb, 0.72, true, 0, kFastestFloor},
 };
 
 } // namespace
