@@ -29,4 +29,12 @@ if(GRANCLOCK_WITH_RENDER)
   add_subdirectory(render)
   add_subdirectory(video)
   add_subdirectory(cli)
+  # 1 398 bad inputs run through the whole program and classified (tests/corpus): none
+  # may crash, hang or pass silently.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME bad_inputs_corpus
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/bad_inputs.py
+                   $<TARGET_FILE:granclock> ${PROJECT_SOURCE_DIR}/scenes/ci-small.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/corpus-scratch --jobs 2)
+  set_tests_properties(bad_inputs_corpus PROPERTIES LABELS corpus TIMEOUT 1800)
 endif()

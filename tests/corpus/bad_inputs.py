@@ -12,7 +12,10 @@ run once, with a wall-time limit, and classified by what the program did:
   crash     killed by a signal, or an exit code other than 0, 1 and 2
   hang      still running at the limit
 
-usage: bad_inputs.py GRANCLOCK SCENE RUN_FILE SCRATCH [--list] [--jobs N]
+usage: bad_inputs.py GRANCLOCK SCENE SCRATCH [--list] [--jobs N]
+
+SCENE is a small scene with frames (scenes/ci-small.toml); the cases that read a run
+file read its run, made first in SCRATCH.
 
 The test passes when no case is a crash, a hang or silent. It prints the counts by
 class and every case that is not clear or accepted.
@@ -244,10 +247,13 @@ def main():
     jobs = int(sys.argv[sys.argv.index("--jobs") + 1]) if "--jobs" in sys.argv else 2
     if "--jobs" in sys.argv:
         args.remove(str(jobs))
-    granclock, scene, run_file, scratch = args[:4]
+    granclock, scene, scratch = args[:3]
     shutil.rmtree(scratch, ignore_errors=True)
     for sub in ("out", "files"):
         os.makedirs(os.path.join(scratch, sub))
+    run_file = os.path.join(scratch, "good-run.h5")
+    subprocess.run([granclock, "run", scene, "--quiet", "--out", run_file], check=True,
+                   stdout=subprocess.DEVNULL)
     corpus = Corpus(granclock, scene, run_file, scratch)
     corpus.scene_values()
     corpus.unknown_keys()

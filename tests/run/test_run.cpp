@@ -41,6 +41,22 @@ RunOutcome run_to_end(Run& run) {
     return run.execute([] { return false; }, {});
 }
 
+// Two run files of the same run, bit for bit: the counts, the last frame, the last state.
+void require_same_run(const std::string& a_path, const std::string& b_path) {
+    const RunReader a(a_path), b(b_path);
+    REQUIRE(a.counts().size() == b.counts().size());
+    for (std::size_t k = 0; k < a.counts().size(); ++k) {
+        REQUIRE(a.counts()[k].time == b.counts()[k].time);
+        REQUIRE(a.counts()[k].left == b.counts()[k].left);
+    }
+    REQUIRE(a.frame_count() == b.frame_count());
+    if (a.frame_count() > 0)
+        CHECK(a.frame(a.frame_count() - 1).positions == b.frame(b.frame_count() - 1).positions);
+    CHECK(a.checkpoint().position == b.checkpoint().position);
+    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+    CHECK(a.checkpoint().stats.total() == b.checkpoint().stats.total());
+}
+
 } // namespace
 
 TEST_CASE("a run's final state does not depend on its output intervals", "[run]") {
@@ -89,15 +105,7 @@ TEST_CASE("a run stopped on request resumes to the uninterrupted run, bit for bi
     Run resumed = Run::resume(scratch.file("stopped.h5"));
     CHECK(resumed.resumed());
     REQUIRE(run_to_end(resumed).kind == RunOutcome::Kind::Finished);
-    const RunReader a(scratch.file("whole.h5")), b(scratch.file("stopped.h5"));
-    REQUIRE(a.counts().size() == b.counts().size());
-    for (std::size_t k = 0; k < a.counts().size(); ++k) {
-        REQUIRE(a.counts()[k].time == b.counts()[k].time);
-        REQUIRE(a.counts()[k].left == b.counts()[k].left);
-    }
-    REQUIRE(a.frame_count() == b.frame_count());
-    CHECK(a.frame(a.frame_count() - 1).positions == b.frame(b.frame_count() - 1).positions);
-    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+    require_same_run(scratch.file("whole.h5"), scratch.file("stopped.h5"));
 }
 
 TEST_CASE("a finished run continued to a longer duration is the longer run, bit for bit", "[run]") {
@@ -143,19 +151,10 @@ TEST_CASE("a finished run continued to a longer duration is the longer run, bit 
     CHECK(continued.simulator().time() == 320);
     REQUIRE(run_to_end(continued).kind == RunOutcome::Kind::Finished);
 
-    const RunReader a(scratch.file("whole.h5")), b(path);
-    CHECK(b.header().scene.outputs.duration == 470);
-    CHECK(b.header().scene_text.find("duration = 470") != std::string::npos);
-    REQUIRE(a.counts().size() == b.counts().size());
-    for (std::size_t k = 0; k < a.counts().size(); ++k) {
-        REQUIRE(a.counts()[k].time == b.counts()[k].time);
-        REQUIRE(a.counts()[k].left == b.counts()[k].left);
-    }
-    REQUIRE(a.frame_count() == b.frame_count());
-    CHECK(a.frame(a.frame_count() - 1).positions == b.frame(b.frame_count() - 1).positions);
-    CHECK(a.checkpoint().position == b.checkpoint().position);
-    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
-    CHECK(a.checkpoint().stats.total() == b.checkpoint().stats.total());
+    const RunReader continued_file(path);
+    CHECK(continued_file.header().scene.outputs.duration == 470);
+    CHECK(continued_file.header().scene_text.find("duration = 470") != std::string::npos);
+    require_same_run(scratch.file("whole.h5"), path);
 }
 
 TEST_CASE("a stop that cannot wait for the next boundary keeps the last checkpoint, which "
@@ -180,11 +179,7 @@ TEST_CASE("a stop that cannot wait for the next boundary keeps the last checkpoi
     CHECK(RunReader(scratch.file("stopped.h5")).checkpoint().time == 1000);
     Run resumed = Run::resume(scratch.file("stopped.h5"));
     REQUIRE(run_to_end(resumed).kind == RunOutcome::Kind::Finished);
-    const RunReader a(scratch.file("whole.h5")), b(scratch.file("stopped.h5"));
-    REQUIRE(a.counts().size() == b.counts().size());
-    CHECK(a.counts().back().left == b.counts().back().left);
-    CHECK(a.checkpoint().position == b.checkpoint().position); // bit for bit
-    CHECK(a.checkpoint().velocity == b.checkpoint().velocity);
+    require_same_run(scratch.file("whole.h5"), scratch.file("stopped.h5"));
 }
 
 TEST_CASE("a run file without a checkpoint cannot be resumed", "[run]") {
