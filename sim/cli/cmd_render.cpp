@@ -61,8 +61,18 @@ struct CheckArgs : DrawArgs {
 void add_draw_options(CLI::App* sub, DrawArgs& args) {
     sub->add_option("run", args.run_file, "run file (.h5) with frames")->required();
     sub->add_option("--size", args.size, "picture size WIDTHxHEIGHT (default: [stills] keys)");
-    sub->add_option("--samples", args.samples, "anti-aliasing samples per pixel: 1, 2, 4, 8 or 16")
-        ->check(one_line() & CLI::IsMember({1, 2, 4, 8, 16}));
+    // As text: CLI11 reads an empty value into an int as 0, past any check.
+    sub->add_option_function<std::string>(
+        "--samples",
+        [&args](const std::string& text) {
+            for (const int allowed : {1, 2, 4, 8, 16})
+                if (text == std::to_string(allowed)) {
+                    args.samples = allowed;
+                    return;
+                }
+            throw CLI::ValidationError("--samples", "value '" + text + "' not in {1,2,4,8,16}");
+        },
+        "anti-aliasing samples per pixel: 1, 2, 4, 8 or 16");
     sub->add_option("--camera", args.camera, "camera preset")
         ->check(CLI::IsMember(render::camera_preset_names()));
     sub->add_option("--colour-by", args.colour_by, "sphere colours")

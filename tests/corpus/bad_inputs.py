@@ -169,7 +169,9 @@ class Corpus:
                          may_pass=value in MAYBE_FLAG_VALUES)
         for word in ["rnu", "runn", "--frobnicate", "run --frobnicate", "analyze", "render",
                      "export", "-- run", "run --set", "run --set novalue", "plot"]:
-            self.add("words %s" % word, word, word.split()[-1].lstrip("-"))
+            # A subcommand alone lacks its file: the message says it is required.
+            bare = word in ("analyze", "render", "export", "plot")
+            self.add("words %s" % word, word, "required" if bare else word.split()[-1].lstrip("-"))
 
     def files(self):
         folder = os.path.join(self.scratch, "files")
@@ -225,11 +227,16 @@ class Corpus:
 
 def classify(case):
     name, command, may_pass, named = case
+    # exec: the shell becomes granclock, so that the limit kills the program itself.
+    process = subprocess.Popen(["/bin/sh", "-c", "exec " + command], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, stdin=subprocess.DEVNULL)
     try:
-        done = subprocess.run(["/bin/sh", "-c", command], capture_output=True,
-                              timeout=LIMIT_SECONDS, stdin=subprocess.DEVNULL)
+        _, stderr = process.communicate(timeout=LIMIT_SECONDS)
     except subprocess.TimeoutExpired:
+        process.kill()
+        process.communicate()
         return "hang", name, command, ""
+    done = subprocess.CompletedProcess(command, process.returncode, b"", stderr)
     err = done.stderr.decode(errors="replace")
     code = done.returncode
     if code < 0 or code not in (0, 1, 2) or "terminate called" in err:

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -34,16 +35,19 @@ Container read_container(SceneReader& r) {
     c.hole_height = r.number("container.hole_height", c.hole_height, positive());
     c.hole_center_y = r.number("container.hole_center_y", 0.5 * c.depth);
     c.hole_center_z = r.number("container.hole_center_z", c.hole_center_z);
+    const auto outside = [&](const char* axis, const char* size, double from, double to,
+                             double wall) {
+        char what[240];
+        std::snprintf(what, sizeof what,
+                      "the hole (%s from %g to %g) must lie within the wall, %s in [0, %g]: move "
+                      "container.hole_center_%s or shrink container.%s",
+                      axis, from, to, axis, wall, axis, size);
+        return r.error(std::string("container.hole_center_") + axis, what);
+    };
     if (c.hole_y_min() < 0 || c.hole_y_max() > c.depth)
-        throw r.error("container.hole_width", "the hole (y from " + std::to_string(c.hole_y_min()) +
-                                                  " to " + std::to_string(c.hole_y_max()) +
-                                                  ") must lie within the wall, y in [0, " +
-                                                  std::to_string(c.depth) + "]");
+        throw outside("y", "hole_width", c.hole_y_min(), c.hole_y_max(), c.depth);
     if (c.hole_z_min() < 0 || c.hole_z_max() > c.height)
-        throw r.error("container.hole_height",
-                      "the hole (z from " + std::to_string(c.hole_z_min()) + " to " +
-                          std::to_string(c.hole_z_max()) + ") must lie within the wall, z in [0, " +
-                          std::to_string(c.height) + "]");
+        throw outside("z", "hole_height", c.hole_z_min(), c.hole_z_max(), c.height);
     return c;
 }
 
