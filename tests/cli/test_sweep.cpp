@@ -269,8 +269,8 @@ TEST_CASE("undetermined grid points go on by exact resume until decided or at th
 
 TEST_CASE("a point killed between its run's end and its outcome leaves no lock file behind",
           "[cli][sweep]") {
-    const std::string sweep = write_sweep("stale-lock.toml", 200, "\"drive.vb\" = [0.5]",
-                                          "\"initial.seed\" = [1]");
+    const std::string sweep =
+        write_sweep("stale-lock.toml", 200, "\"drive.vb\" = [0.5]", "\"initial.seed\" = [1]");
     REQUIRE(run_granclock("sweep '" + sweep + "' --quiet").exit_code == 0);
     const std::string folder = in_scratch("stale-lock");
     const auto table = results_without_wall_time(folder);

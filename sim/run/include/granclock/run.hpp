@@ -17,15 +17,15 @@ namespace granclock {
 struct RunOutcome {
     enum class Kind { Finished, Stopped, Failed };
     Kind kind = Kind::Finished;
-    std::string failure;            // the RunError that ended a failed run
-    double time = 0;                // simulated time the loop reached (the end, or the stop)
-    Counts counts;                  // the populations then
-    double checkpoint_time = -1;    // the last checkpoint in the file; -1: none
+    std::string failure;              // the RunError that ended a failed run
+    double time = 0;                  // simulated time the loop reached (the end, or the stop)
+    Counts counts;                    // the populations then
+    double checkpoint_time = -1;      // the last checkpoint in the file; -1: none
     bool between_checkpoints = false; // stopped where it was, past the stop grace
     bool damaged = false;             // failed on a damaged file: no resume can help
-    double wall_seconds = 0;        // of this session
-    std::uint64_t collisions = 0;   // of this session
-    std::vector<std::string> files; // what the samplers wrote beside the run file
+    double wall_seconds = 0;          // of this session
+    std::uint64_t collisions = 0;     // of this session
+    std::vector<std::string> files;   // what the samplers wrote beside the run file
 };
 
 class Run {
