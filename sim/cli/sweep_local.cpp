@@ -27,8 +27,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// Starts `granclock sweep FILE --point K` with its output in the point's log. The worker
-// dies with the sweep (a sweep killed outright leaves no orphans running on).
+// Starts `granclock sweep FILE --point K` (with `--continue-to T` for a continuation)
+// with its output in the point's log. The worker dies with the sweep (a sweep killed
+// outright leaves no orphans running on).
 pid_t start_worker(const Sweep& sweep, const PointTask& task) {
     const int index = task.point;
     const SweepPoint& point_of_sweep = sweep.points[static_cast<std::size_t>(index)];
