@@ -304,9 +304,9 @@ int render_command(const RenderArgs& args) {
 
 int check_frame_command(const CheckArgs& args) {
     refuse_movie_sets(args.sets);
-    const Image reference = read_png(args.reference);
     RunFrames stored(args.run_file);
     render::RenderOptions options = options_for(stored.run(), args);
+    const Image reference = read_png(args.reference);
     if (args.size.empty()) { // a --size that differs from the reference is an error below
         options.width = reference.width;
         options.height = reference.height;

@@ -23,7 +23,9 @@ namespace fs = std::filesystem;
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code error;
     if (fs::exists(a, error) && fs::exists(b, error)) return fs::equivalent(a, b, error);
-    return fs::weakly_canonical(a, error) == fs::weakly_canonical(b, error);
+    // Absolute first: a relative path with no existing part stays as it is spelled.
+    return fs::weakly_canonical(fs::absolute(a), error) ==
+           fs::weakly_canonical(fs::absolute(b), error);
 }
 
 } // namespace
