@@ -216,16 +216,6 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
 
 namespace {
 
-// True when `file` is a run with a checkpoint that reads back (not one killed while its
-// header was being written).
-bool has_readable_checkpoint(const std::string& file) {
-    try {
-        return runfile::has_checkpoint(runfile::open_run_file(file, false));
-    } catch (const std::exception&) {
-        return false;
-    }
-}
-
 // The header of the run in `file`, which must be one this version can continue.
 RunHeader continuable_header(const std::string& file) {
     const h5::Group root = runfile::open_run_file(file, false);
@@ -250,9 +240,18 @@ void copy_to_partial(const std::string& path) {
 
 } // namespace
 
+bool has_resumable_checkpoint(const std::string& file) {
+    if (!fs::exists(file)) return false;
+    try {
+        return RunReader(file).has_checkpoint();
+    } catch (const std::exception&) {
+        return false; // killed while its header was being written
+    }
+}
+
 std::string resume_source(const std::string& path) {
     const std::string partial = partial_path(path);
-    if (fs::exists(partial) && (!fs::exists(path) || has_readable_checkpoint(partial)))
+    if (fs::exists(partial) && (!fs::exists(path) || has_resumable_checkpoint(partial)))
         return partial;
     if (fs::exists(path)) return path;
     throw InputError(path + ": no such run file");

@@ -11,19 +11,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A partial run file to go on from: one with a checkpoint that reads back.
-bool resumable(const std::string& partial) {
-    if (!fs::exists(partial)) return false;
-    try {
-        return RunReader(partial).has_checkpoint();
-    } catch (const std::exception&) {
-        return false; // killed while its file was being made
-    }
-}
-
 Run start_run(const Sweep& sweep, const SweepPoint& point, const std::string& path) {
     const std::string partial = partial_path(path);
-    if (resumable(partial)) return Run::resume(path);
+    if (has_resumable_checkpoint(partial)) return Run::resume(path);
     discard_file(partial); // killed before its first checkpoint: start again
     SceneReader reader = SceneReader::from_file(sweep.scene, point.assignments);
     RunHeader header;
@@ -65,7 +55,7 @@ PointResult failed(const SweepPoint& point, int exit_status, const std::string& 
 
 // The finished run continued to `duration`, or nothing when it lasts that long already.
 std::optional<Run> continue_run(const std::string& path, double duration) {
-    if (!resumable(partial_path(path)) &&
+    if (!has_resumable_checkpoint(partial_path(path)) &&
         RunReader(path).header().scene.outputs.duration >= duration)
         return std::nullopt;
     return Run::extend(path, duration);

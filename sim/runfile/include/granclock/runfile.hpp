@@ -32,6 +32,10 @@ struct FrameData {
 // checks compare it with the room the file has.
 std::uint64_t run_file_bytes(const Scene& scene, double time);
 
+// True when `file` exists and is a run file whose header and checkpoint read back (not
+// one killed while its header was being written).
+bool has_resumable_checkpoint(const std::string& file);
+
 // The file a resumed run continues: `path + ".partial"` when it holds a checkpoint (a
 // killed run, or a killed continuation of a finished one), else the finished `path`.
 // Throws InputError when neither exists.
