@@ -4,15 +4,21 @@ include(Catch)
 add_library(granclock_catch_main STATIC catch_main.cpp)
 target_link_libraries(granclock_catch_main PUBLIC Catch2::Catch2)
 
+# The one temporary folder helper every test links (support/scratch_folder.hpp).
+add_library(granclock_scratch_folder STATIC support/scratch_folder.cpp)
+target_include_directories(granclock_scratch_folder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+granclock_warnings(granclock_scratch_folder)
+
 # granclock_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [PROPERTIES ...]): one Catch2
 # executable, each TEST_CASE registered with ctest (with these further test properties).
 # Label "unit" tests also run under the sanitizers. An entry whose name matches no test
 # case fails (--warn NoTests) rather than passing with nothing run: ctest splits names at
-# ';', so a name holding one would otherwise pass as two empty halves.
+# ';', so a name holding one would otherwise pass as two empty halves. Every test gets the
+# scratch folder helper, so that no test needs a temporary folder of its own making.
 function(granclock_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE granclock_catch_main ${T_LIBS})
+  target_link_libraries(${name} PRIVATE granclock_catch_main granclock_scratch_folder ${T_LIBS})
   target_compile_definitions(${name} PRIVATE GRANCLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   granclock_warnings(${name})
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests
@@ -37,4 +43,15 @@ if(GRANCLOCK_WITH_RENDER)
                    $<TARGET_FILE:granclock> ${PROJECT_SOURCE_DIR}/scenes/ci-small.toml
                    ${CMAKE_CURRENT_BINARY_DIR}/corpus-scratch --jobs 2)
   set_tests_properties(bad_inputs_corpus PROPERTIES LABELS corpus TIMEOUT 1800)
+endif()
+
+# The blocks of README.md and docs/*.md marked runnable, run with the built program
+# (tests/docs/run_doc_blocks.py; the marker is in docs/architecture.md). They draw and
+# film, so they need the renderer.
+find_package(Python3 COMPONENTS Interpreter)
+if(GRANCLOCK_WITH_RENDER AND Python3_Interpreter_FOUND)
+  add_test(NAME docs_blocks
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_blocks.py
+                   $<TARGET_FILE:granclock> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_blocks PROPERTIES LABELS docs TIMEOUT 600)
 endif()

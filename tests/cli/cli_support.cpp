@@ -1,7 +1,8 @@
 #include "cli_support.hpp"
 
+#include "scratch_folder.hpp"
+
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 
@@ -10,23 +11,11 @@
 #include <sstream>
 
 namespace granclock::test {
-namespace {
-
-struct Scratch {
-    std::filesystem::path path =
-        std::filesystem::temp_directory_path() / ("granclock-cli-test-" + std::to_string(getpid()));
-    Scratch() { std::filesystem::create_directories(path); }
-    ~Scratch() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path, ignored);
-    }
-};
-
-} // namespace
 
 std::filesystem::path scratch() {
-    static const Scratch folder;
-    return folder.path;
+    // One folder for the whole test process: ci_run()'s file is shared by its tests.
+    static const ScratchFolder folder("cli");
+    return folder.path();
 }
 
 std::string in_scratch(const std::string& name) {

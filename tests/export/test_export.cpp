@@ -5,8 +5,9 @@
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
 
+#include "scratch_folder.hpp"
+
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 
@@ -19,12 +20,9 @@ using namespace granclock;
 
 namespace {
 
-struct Scratch {
-    std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                ("granclock-export-tests-" + std::to_string(getpid()));
-    Scratch() { std::filesystem::create_directories(dir / "exports"); }
-    ~Scratch() { std::filesystem::remove_all(dir); }
-    std::string file(const std::string& name) const { return (dir / name).string(); }
+// The tests' scratch folder, with the exports/ folder they write into.
+struct Scratch : test::ScratchFolder {
+    Scratch() : ScratchFolder("export") { std::filesystem::create_directories(path() / "exports"); }
 };
 
 // A short run of 35 spheres with frames every 5 time units.

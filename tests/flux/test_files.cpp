@@ -2,6 +2,8 @@
 #include "granclock/flux_io.hpp"
 #include "granclock/scene.hpp"
 
+#include "scratch_folder.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <hdf5.h>
@@ -35,10 +37,6 @@ double read_attribute(hid_t file, const std::string& object, const std::string& 
     return value;
 }
 
-std::string temp_path(const std::string& name) {
-    return (std::filesystem::temp_directory_path() / ("granclock-flux-" + name)).string();
-}
-
 AttractorRun short_run(const FluxModel& model) {
     AttractorOptions o;
     o.integration.duration = 500;
@@ -51,7 +49,8 @@ AttractorRun short_run(const FluxModel& model) {
 TEST_CASE("the time series reads back from HDF5 with its parameters", "[flux]") {
     const FluxModel model(parameters_of(System{}, 144.0));
     const AttractorRun run = short_run(model);
-    const std::string path = temp_path("series.h5");
+    const test::ScratchFolder folder("flux");
+    const std::string path = folder.file("series.h5");
     write_time_series(path, model, run);
     CHECK_FALSE(std::filesystem::exists(path + ".partial"));
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -67,13 +66,13 @@ TEST_CASE("the time series reads back from HDF5 with its parameters", "[flux]") 
     CHECK(read_attribute(file, "/model", "D") == Approx(144));
     CHECK(read_attribute(file, "/model", "K") == Approx(model.K()));
     H5Fclose(file);
-    std::filesystem::remove(path);
 }
 
 TEST_CASE("the time series as CSV has a header and one row per sample", "[flux]") {
     const FluxModel model(parameters_of(System{}, 144.0));
     const AttractorRun run = short_run(model);
-    const std::string path = temp_path("series.csv");
+    const test::ScratchFolder folder("flux");
+    const std::string path = folder.file("series.csv");
     write_time_series(path, model, run);
     std::ifstream in(path);
     std::string line;
@@ -88,7 +87,6 @@ TEST_CASE("the time series as CSV has a header and one row per sample", "[flux]"
     }
     CHECK(header);
     CHECK(rows == run.trajectory.time.size());
-    std::filesystem::remove(path);
 }
 
 TEST_CASE("the flow diagram: field, nullclines through the fixed points", "[flux]") {
@@ -107,7 +105,8 @@ TEST_CASE("the flow diagram: field, nullclines through the fixed points", "[flux
         }
     // The field agrees with the rates: at (n1r, n2r) = (1, 0), all small ones are right.
     CHECK(f.dn1l_dt[0].back() > 0);
-    const std::string path = temp_path("flow.h5");
+    const test::ScratchFolder folder("flux");
+    const std::string path = folder.file("flow.h5");
     write_flow_diagram(path, model, f);
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     REQUIRE(file >= 0);
@@ -115,7 +114,6 @@ TEST_CASE("the flow diagram: field, nullclines through the fixed points", "[flux
     CHECK(read_dataset(file, "/flow/small_nullcline/n1r").size() == f.small_nullcline.size());
     CHECK(read_dataset(file, "/flow/trajectories/0/n2r").size() == f.trajectories[0].n.size());
     H5Fclose(file);
-    std::filesystem::remove(path);
 }
 
 TEST_CASE("the [model] table is read and unknown model keys are refused", "[flux]") {

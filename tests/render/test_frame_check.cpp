@@ -5,6 +5,8 @@
 #include "granclock/frame_check.hpp"
 #include "granclock/png.hpp"
 
+#include "scratch_folder.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -14,10 +16,6 @@ using namespace granclock;
 using namespace granclock::render;
 
 namespace {
-
-std::string temp_path(const std::string& name) {
-    return (std::filesystem::temp_directory_path() / ("granclock_check_" + name)).string();
-}
 
 const test::GoldenFrame& spheres_frame() {
     static const auto frames = test::golden_frames();
@@ -58,9 +56,9 @@ TEST_CASE("a moved sphere fails and leaves a difference image") {
     test::GoldenFrame changed = spheres_frame();
     changed.positions[0] += 4.0f; // the first small sphere, 4 radii along x
     const Image rendered = Renderer().draw(changed.view(), changed.options);
-    const std::string reference = temp_path("reference.png");
-    const std::string difference = temp_path("difference.png");
-    std::filesystem::remove(difference);
+    const test::ScratchFolder folder("frame-check");
+    const std::string reference = folder.file("reference.png");
+    const std::string difference = folder.file("difference.png");
     write_png(spheres_image(), reference);
     const Comparison c = check_frame(rendered, reference, Tolerance{}, difference);
     CHECK_FALSE(c.passed);
@@ -75,21 +73,19 @@ TEST_CASE("a moved sphere fails and leaves a difference image") {
         }
     CHECK(red == c.pixels_over);
     CHECK_THAT(c.summary(), Catch::Contains("PSNR"));
-    std::filesystem::remove(reference);
-    std::filesystem::remove(difference);
 }
 
 TEST_CASE("a missing reference, a wrong size or a broken PNG are clear errors") {
-    const std::string missing = temp_path("no_such_reference.png");
-    CHECK_THROWS_WITH(check_frame(spheres_image(), missing, Tolerance{}, temp_path("d.png")),
+    const test::ScratchFolder folder("frame-check");
+    const std::string missing = folder.file("no_such_reference.png");
+    CHECK_THROWS_WITH(check_frame(spheres_image(), missing, Tolerance{}, folder.file("d.png")),
                       Catch::Contains(missing));
-    const std::string small = temp_path("small.png");
+    const std::string small = folder.file("small.png");
     write_png(Image(160, 120), small);
-    CHECK_THROWS_WITH(check_frame(spheres_image(), small, Tolerance{}, temp_path("d.png")),
+    CHECK_THROWS_WITH(check_frame(spheres_image(), small, Tolerance{}, folder.file("d.png")),
                       Catch::Contains("160x120") && Catch::Contains("320x240"));
     CHECK_THROWS_AS(compare_images(spheres_image(), Image(160, 120), Tolerance{}), InputError);
     std::ofstream(small, std::ios::trunc) << "text";
-    CHECK_THROWS_AS(check_frame(spheres_image(), small, Tolerance{}, temp_path("d.png")),
+    CHECK_THROWS_AS(check_frame(spheres_image(), small, Tolerance{}, folder.file("d.png")),
                     InputError);
-    std::filesystem::remove(small);
 }

@@ -3,25 +3,18 @@
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
 
+#include "scratch_folder.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <unistd.h>
 
 using namespace granclock;
 
 namespace {
-
-struct Scratch {
-    std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                ("granclock-run-tests-" + std::to_string(getpid()));
-    Scratch() { std::filesystem::create_directories(dir); }
-    ~Scratch() { std::filesystem::remove_all(dir); }
-    std::string file(const std::string& name) const { return (dir / name).string(); }
-};
 
 RunHeader header_for(const std::vector<std::string>& sets) {
     std::vector<std::string> all{"small.count=60", "large.count=6", "output.duration=230",
@@ -60,7 +53,7 @@ void require_same_run(const std::string& a_path, const std::string& b_path) {
 } // namespace
 
 TEST_CASE("a run's final state does not depend on its output intervals", "[run]") {
-    const Scratch scratch;
+    const test::ScratchFolder scratch("run");
     Run plain = Run::create(header_for({}), scratch.file("plain.h5"));
     const RunOutcome a = run_to_end(plain);
     REQUIRE(a.kind == RunOutcome::Kind::Finished);
@@ -83,7 +76,7 @@ TEST_CASE("a run's final state does not depend on its output intervals", "[run]"
 }
 
 TEST_CASE("a run stopped on request resumes to the uninterrupted run, bit for bit", "[run]") {
-    const Scratch scratch;
+    const test::ScratchFolder scratch("run");
     const std::vector<std::string> outputs{"output.frame_interval=5",
                                            "output.checkpoint_interval=1000"};
     Run whole = Run::create(header_for(outputs), scratch.file("whole.h5"));
@@ -109,7 +102,7 @@ TEST_CASE("a run stopped on request resumes to the uninterrupted run, bit for bi
 }
 
 TEST_CASE("a finished run continued to a longer duration is the longer run, bit for bit", "[run]") {
-    const Scratch scratch;
+    const test::ScratchFolder scratch("run");
     const std::vector<std::string> outputs{"output.frame_interval=5",
                                            "output.checkpoint_interval=1000"};
     const auto with_duration = [&](const char* duration) {
@@ -160,7 +153,7 @@ TEST_CASE("a finished run continued to a longer duration is the longer run, bit 
 TEST_CASE("a stop that cannot wait for the next boundary keeps the last checkpoint, which "
           "resumes exactly",
           "[run]") {
-    const Scratch scratch;
+    const test::ScratchFolder scratch("run");
     // Boundaries 1000 apart: a stop asked at 1100 would wait 900 time units for one.
     const std::vector<std::string> sets{"output.duration=2000", "engine.rebase_interval=1000",
                                         "output.checkpoint_interval=1000"};
@@ -183,12 +176,12 @@ TEST_CASE("a stop that cannot wait for the next boundary keeps the last checkpoi
 }
 
 TEST_CASE("a run file without a checkpoint cannot be resumed", "[run]") {
-    const Scratch scratch;
+    const test::ScratchFolder scratch("run");
     CHECK_THROWS_AS(Run::resume(scratch.file("missing.h5")), InputError);
 }
 
 TEST_CASE("a damaged checkpoint is refused with the first bad sphere, not resumed", "[run]") {
-    const Scratch scratch;
+    const test::ScratchFolder scratch("run");
     // A real checkpoint, then one damage at a time written over it as a new checkpoint.
     const std::string path = scratch.file("damaged.h5");
     {

@@ -10,18 +10,6 @@
 
 namespace granclock::test {
 
-ScratchFolder::ScratchFolder() {
-    static int made = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            ("granclock-runfile-test-" + std::to_string(::getpid()) + "-" + std::to_string(made++));
-    std::filesystem::create_directories(path_);
-}
-
-ScratchFolder::~ScratchFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-}
-
 const char* const kAllKeysScene = R"(name = "test-all-keys"
 gravity = 1.5
 

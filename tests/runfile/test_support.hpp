@@ -1,27 +1,15 @@
-// Shared helpers of the run file tests: a scratch folder, a scene that sets every key,
+// Shared helpers of the run file tests: the scratch folder (support/), a scene that sets every key,
 // and engine states filled with awkward values.
 #pragma once
 
 #include "granclock/runfile.hpp"
 
-#include <filesystem>
+#include "scratch_folder.hpp"
+
 #include <functional>
 #include <string>
 
 namespace granclock::test {
-
-// A fresh folder under the system's temporary folder, removed with everything in it.
-class ScratchFolder {
-  public:
-    ScratchFolder();
-    ~ScratchFolder();
-    ScratchFolder(const ScratchFolder&) = delete;
-    ScratchFolder& operator=(const ScratchFolder&) = delete;
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-  private:
-    std::filesystem::path path_;
-};
 
 // Every key the simulator reads, none at its default.
 extern const char* const kAllKeysScene;

@@ -3,7 +3,7 @@
 #include "granclock/errors.hpp"
 #include "granclock/sweep.hpp"
 
-#include <unistd.h>
+#include "scratch_folder.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -16,10 +16,8 @@ namespace {
 
 // A sweep file over the CI scene, written in this process's own folder.
 std::string sweep_file(const std::string& body, const std::string& name = "sweep.toml") {
-    const auto folder = std::filesystem::temp_directory_path() /
-                        ("granclock-sweep-test-" + std::to_string(getpid()));
-    std::filesystem::create_directories(folder);
-    const std::string path = (folder / name).string();
+    static const test::ScratchFolder folder("sweep");
+    const std::string path = folder.file(name);
     std::ofstream(path) << "scene = \"" << GRANCLOCK_SOURCE_DIR << "/scenes/ci-small.toml\"\n"
                         << body;
     return path;

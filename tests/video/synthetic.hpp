@@ -5,9 +5,6 @@
 #include "granclock/image.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <string>
-#include <unistd.h>
 
 namespace granclock::testing {
 
@@ -48,15 +45,6 @@ inline double psnr(const Image& a, const Image& b) {
     }
     const double mse = sum / count;
     return mse == 0 ? 1e9 : 10 * std::log10(255.0 * 255.0 / mse);
-}
-
-// A fresh folder under the system's temporary directory for one test's files.
-inline std::filesystem::path scratch_folder(const std::string& name) {
-    const auto folder = std::filesystem::temp_directory_path() /
-                        ("granclock-video-" + name + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(folder);
-    std::filesystem::create_directories(folder);
-    return folder;
 }
 
 } // namespace granclock::testing

@@ -3,6 +3,8 @@
 #include "granclock/loglog_plot.hpp"
 #include "granclock/png.hpp"
 
+#include "scratch_folder.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -13,17 +15,11 @@ using namespace granclock;
 
 namespace {
 
-std::string temp_png(const std::string& name) {
-    return (std::filesystem::temp_directory_path() / ("granclock-loglog-" + name + ".png"))
-        .string();
-}
-
 Image drawn(const LogLogPlot& plot, const std::string& name) {
-    const std::string path = temp_png(name);
+    const test::ScratchFolder folder("loglog");
+    const std::string path = folder.file(name + ".png");
     save_loglog_plot(path, plot);
-    Image image = read_png(path);
-    std::filesystem::remove(path);
-    return image;
+    return read_png(path);
 }
 
 long dark_pixels(const Image& image) {
@@ -73,5 +69,6 @@ TEST_CASE("a log-log plot draws its series, dashed lighter than solid, at 300 dp
 TEST_CASE("a log-log plot refuses a file type it cannot write", "[plot]") {
     LogLogPlot plot;
     plot.series = {falling(false)};
-    CHECK_THROWS_AS(save_loglog_plot(temp_png("x") + ".gif", plot), InputError);
+    const test::ScratchFolder folder("loglog");
+    CHECK_THROWS_AS(save_loglog_plot(folder.file("x.png.gif"), plot), InputError);
 }

@@ -3,6 +3,7 @@
 #include "granclock/movie_reader.hpp"
 #include "granclock/video.hpp"
 
+#include "scratch_folder.hpp"
 #include "synthetic.hpp"
 
 #include <catch2/catch.hpp>
@@ -52,7 +53,8 @@ std::vector<Image> decode(const std::string& path, MovieInfo* info = nullptr) {
 
 TEST_CASE("an H.264 movie reads back with the codec, size, frame count and duration asked",
           "[video]") {
-    const auto folder = testing::scratch_folder("h264");
+    const test::ScratchFolder scratch("video-h264");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "short.mp4").string();
     write_movie(path, small("libx264"), 48);
     CHECK_FALSE(std::filesystem::exists(path + ".partial"));
@@ -65,11 +67,11 @@ TEST_CASE("an H.264 movie reads back with the codec, size, frame count and durat
     CHECK(info.frames == 48);
     CHECK(info.fps == Approx(24));
     CHECK(info.duration == Approx(2.0).margin(0.05));
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("a frame decoded from the H.264 movie matches the rendered one (PSNR)", "[video]") {
-    const auto folder = testing::scratch_folder("psnr");
+    const test::ScratchFolder scratch("video-psnr");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "quality.mp4").string();
     EncoderSettings s = small("libx264");
     s.crf = 18;
@@ -84,11 +86,11 @@ TEST_CASE("a frame decoded from the H.264 movie matches the rendered one (PSNR)"
         // A neighbouring frame (the rectangles moved) is measurably further off.
         CHECK(testing::psnr(written[k == 0 ? 1 : k - 1], decoded[k]) < quality - 3);
     }
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("a flat colour survives H.264 with its hue (matching BT.709 matrices)", "[video]") {
-    const auto folder = testing::scratch_folder("flat");
+    const test::ScratchFolder scratch("video-flat");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "flat.mp4").string();
     Image flat(320, 240);
     for (std::size_t i = 0; i < flat.rgba.size(); i += 4) {
@@ -108,11 +110,11 @@ TEST_CASE("a flat colour survives H.264 with its hue (matching BT.709 matrices)"
         CHECK(testing::psnr(flat, decoded) > 40);
     });
     CHECK(frames == 5);
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("a lossless FFV1 movie decodes back to the very frames written", "[video]") {
-    const auto folder = testing::scratch_folder("ffv1");
+    const test::ScratchFolder scratch("video-ffv1");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "exact.mkv").string();
     const auto written = write_movie(path, small("ffv1", 161, 97), 6); // odd sizes: RGB
     MovieInfo info;
@@ -122,11 +124,11 @@ TEST_CASE("a lossless FFV1 movie decodes back to the very frames written", "[vid
     REQUIRE(decoded.size() == written.size());
     for (std::size_t k = 0; k < written.size(); ++k)
         CHECK(decoded[k].rgba == written[k].rgba);
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("VP9 and AV1 go into WebM", "[video]") {
-    const auto folder = testing::scratch_folder("webm");
+    const test::ScratchFolder scratch("video-webm");
+    const std::filesystem::path& folder = scratch.path();
     for (const auto& [codec, name] : {std::pair{"libvpx-vp9", "vp9"}, {"libsvtav1", "av1"}}) {
         const std::string path = (folder / (std::string(name) + ".webm")).string();
         write_movie(path, small(codec, 128, 96, 10), 5);
@@ -136,11 +138,11 @@ TEST_CASE("VP9 and AV1 go into WebM", "[video]") {
         CHECK(info.frames == 5);
         CHECK(info.width == 128);
     }
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("a writer left without finish() still leaves a playable movie", "[video]") {
-    const auto folder = testing::scratch_folder("unwound");
+    const test::ScratchFolder scratch("video-unwound");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "cut.mp4").string();
     try {
         MovieWriter writer(path, small("libx264"));
@@ -150,11 +152,11 @@ TEST_CASE("a writer left without finish() still leaves a playable movie", "[vide
     } catch (const RunError&) {
     }
     CHECK(read_movie(path).frames == 13);
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("an encode interrupted by SIGINT leaves a playable file", "[video]") {
-    const auto folder = testing::scratch_folder("sigint");
+    const test::ScratchFolder scratch("video-sigint");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "interrupted.mp4").string();
     const pid_t child = fork();
     REQUIRE(child >= 0);
@@ -180,11 +182,11 @@ TEST_CASE("an encode interrupted by SIGINT leaves a playable file", "[video]") {
     const MovieInfo info = read_movie(path);
     CHECK(info.codec == "h264");
     CHECK(info.frames > 0);
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("bad encoder settings are clear errors and leave no file", "[video]") {
-    const auto folder = testing::scratch_folder("bad");
+    const test::ScratchFolder scratch("video-bad");
+    const std::filesystem::path& folder = scratch.path();
     auto refused = [&](const std::string& name, const EncoderSettings& s, const std::string& says) {
         const std::string path = (folder / name).string();
         INFO(name);
@@ -212,7 +214,6 @@ TEST_CASE("bad encoder settings are clear errors and leave no file", "[video]") 
     EncoderSettings bad_crf = small("libx264");
     bad_crf.crf = 60;
     refused("j.mp4", bad_crf, "crf 60");
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("Ctrl-C while an InterruptGuard lives only sets the flag", "[video]") {

@@ -2,6 +2,7 @@
 #include "granclock/phase_plot.hpp"
 #include "granclock/png.hpp"
 
+#include "scratch_folder.hpp"
 #include "synthetic.hpp"
 
 #include <catch2/catch.hpp>
@@ -10,7 +11,8 @@ using namespace granclock;
 
 TEST_CASE("curve plot: each point is drawn where its values say, the y axis around the data",
           "[plot]") {
-    const auto folder = testing::scratch_folder("curve-plot");
+    const test::ScratchFolder scratch("video-curve-plot");
+    const std::filesystem::path& folder = scratch.path();
     PeriodPlot plot;
     plot.curves.push_back({"one curve", {{1, 40}, {2, 42}, {3, 43}}, {}, {}});
     plot.x_label = "log<sub>10</sub> cost";
@@ -36,11 +38,11 @@ TEST_CASE("curve plot: each point is drawn where its values say, the y axis arou
     const std::uint8_t* rgba = image.pixel(int(empty.x), int(empty.y));
     CHECK(int(rgba[0]) == 255);
     CHECK(int(rgba[1]) == 255);
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("curve plot: the legend's marker top right, or bottom right when asked", "[plot]") {
-    const auto folder = testing::scratch_folder("curve-legend");
+    const test::ScratchFolder scratch("video-curve-legend");
+    const std::filesystem::path& folder = scratch.path();
     PeriodPlot plot;
     plot.curves.push_back({"one curve", {{0, 0}, {1, 1}}, {}, {}});
     const double font = 9.0 * 300.0 / 72.0; // 9 pt at 300 dpi, in pixels
@@ -58,5 +60,4 @@ TEST_CASE("curve plot: the legend's marker top right, or bottom right when asked
     CHECK_FALSE(blue_at("top.png", false, false));
     CHECK(blue_at("below.png", true, false));
     CHECK_FALSE(blue_at("below.png", true, true));
-    std::filesystem::remove_all(folder);
 }

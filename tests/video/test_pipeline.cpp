@@ -2,6 +2,7 @@
 #include "granclock/movie_pipeline.hpp"
 #include "granclock/movie_reader.hpp"
 
+#include "scratch_folder.hpp"
 #include "synthetic.hpp"
 
 #include <catch2/catch.hpp>
@@ -47,7 +48,8 @@ FrameRendererFactory index_painter(int w, int h, std::atomic<int>* renderers = n
 } // namespace
 
 TEST_CASE("the pipeline renders on several workers and encodes in frame order", "[video]") {
-    const auto folder = testing::scratch_folder("pipeline");
+    const test::ScratchFolder scratch("video-pipeline");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "ordered.mkv").string();
     std::atomic<int> renderers{0};
     {
@@ -74,12 +76,12 @@ TEST_CASE("the pipeline renders on several workers and encodes in frame order", 
         CHECK(seen[k][1] == 2 * k);
         CHECK(seen[k][2] == 21);
     }
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("a renderer's error reaches the producer and the movie keeps what came before",
           "[video]") {
-    const auto folder = testing::scratch_folder("pipeline-error");
+    const test::ScratchFolder scratch("video-pipeline-error");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "failed.mkv").string();
     auto failing = [] {
         auto image = std::make_shared<Image>(testing::moving_rectangles(64, 48, 0));
@@ -99,11 +101,11 @@ TEST_CASE("a renderer's error reaches the producer and the movie keeps what came
         CHECK_THROWS_WITH(run(), Catch::Contains("frame 6"));
     }
     CHECK(read_movie(path).frames == 6);
-    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("the queue is bounded: the producer waits for the encoder", "[video]") {
-    const auto folder = testing::scratch_folder("pipeline-bound");
+    const test::ScratchFolder scratch("video-pipeline-bound");
+    const std::filesystem::path& folder = scratch.path();
     const std::string path = (folder / "bounded.mkv").string();
     std::atomic<long> rendered{0};
     long most_ahead = 0;
@@ -126,5 +128,4 @@ TEST_CASE("the queue is bounded: the producer waits for the encoder", "[video]")
     CHECK(most_ahead <= 3);
     CHECK(rendered == 30);
     CHECK(read_movie(path).frames == 30);
-    std::filesystem::remove_all(folder);
 }

@@ -1,6 +1,7 @@
 #include "granclock/errors.hpp"
 #include "granclock/plot.hpp"
 
+#include "scratch_folder.hpp"
 #include "synthetic.hpp"
 
 #include <catch2/catch.hpp>
@@ -192,7 +193,8 @@ TEST_CASE("orbit plot: square axes in the n_1r-n_2r plane, the orbit where it sh
 }
 
 TEST_CASE("plot files: PDF, SVG and PNG by extension, written whole", "[plot]") {
-    const auto folder = testing::scratch_folder("plots");
+    const test::ScratchFolder scratch("video-plots");
+    const std::filesystem::path& folder = scratch.path();
     const CountSeries series = sine_series();
     FlowPlot flow;
     for (int i = 1; i < 10; ++i)
@@ -231,5 +233,4 @@ TEST_CASE("plot files: PDF, SVG and PNG by extension, written whole", "[plot]") 
         CHECK(entry.path().extension() != ".partial");
     CHECK_THROWS_AS(save_count_plot((folder / "counts.jpg").string(), series), InputError);
     CHECK_FALSE(std::filesystem::exists(folder / "counts.jpg"));
-    std::filesystem::remove_all(folder);
 }
