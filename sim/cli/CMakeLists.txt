@@ -2,7 +2,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp cmd_export.cpp cmd_flux.cpp
-                flux_report.cpp cmd_sweep.cpp sweep_local.cpp sweep_slurm.cpp)
+                cmd_assumptions.cpp flux_report.cpp cmd_sweep.cpp sweep_local.cpp sweep_slurm.cpp)
 if(GRANCLOCK_WITH_RENDER)
   list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp phase_figure.cpp run_media.cpp)
 else()

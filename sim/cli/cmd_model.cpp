@@ -157,7 +157,8 @@ int scan_command(const ModelArgs& a) {
     const Loaded l = load(a);
     const flux::FluxModel base(l.parameters);
     const flux::Scan s = flux::scan(l.scene.system, spec.variable, spec.from, spec.to, spec.step,
-                                    flux::initial_state(l.scene.initial), l.settings.attractor);
+                                    flux::initial_state(l.scene.initial), l.settings.attractor,
+                                    l.parameters.temperature_law);
     if (a.json) {
         json j = header(l, base);
         j.update(flux::to_json(s));

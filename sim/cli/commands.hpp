@@ -15,6 +15,7 @@ void register_model(CLI::App& app, Command& chosen);
 void register_analyze(CLI::App& app, Command& chosen);
 void register_export(CLI::App& app, Command& chosen);
 void register_flux(CLI::App& app, Command& chosen);
+void register_assumptions(CLI::App& app, Command& chosen);
 void register_sweep(CLI::App& app, Command& chosen);
 #ifdef GRANCLOCK_WITH_RENDER
 void register_render(CLI::App& app, Command& chosen); // render, check-frame

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     cli::register_analyze(app, chosen);
     cli::register_export(app, chosen);
     cli::register_flux(app, chosen);
+    cli::register_assumptions(app, chosen);
     cli::register_sweep(app, chosen);
 #ifdef GRANCLOCK_WITH_RENDER
     cli::register_render(app, chosen);

@@ -26,6 +26,7 @@ inline ModelScene load_model_scene(const std::string& path, const std::vector<st
         reader.skip(table);
     reader.finish();
     loaded.parameters = flux::parameters_of(loaded.scene.system, D, vb);
+    loaded.parameters.temperature_law = loaded.settings.temperature_law;
     return loaded;
 }
 

@@ -55,6 +55,8 @@ count_interval = 0.5
 frame_interval = 2.0
 energy_interval = 1.0
 checkpoint_interval = 50.0
+profile_interval = 10.0
+profile_bin_height = 7.5
 file = "out/test.h5"
 
 [engine]

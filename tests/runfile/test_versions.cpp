@@ -154,8 +154,8 @@ TEST_CASE("a run file of a newer major version is refused, a newer minor is read
     const std::string newer_major = write_run(folder, "major.h5");
     set_attribute(newer_major, "/", "format_version", std::int64_t{2});
     const std::string printed = test::captured_stderr([&] {
-        CHECK_THROWS_WITH(RunReader(newer_major), Contains(newer_major) && Contains("format 2.1") &&
-                                                      Contains("(1.1)") &&
+        CHECK_THROWS_WITH(RunReader(newer_major), Contains(newer_major) && Contains("format 2.2") &&
+                                                      Contains("(1.2)") &&
                                                       Contains("upgrade granclock"));
         CHECK_THROWS_AS(RunReader(newer_major), InputError);
         CHECK_THROWS_AS(RunWriter::resume(newer_major), InputError);
@@ -172,7 +172,7 @@ TEST_CASE("a run file of a newer major version is refused, a newer minor is read
                       Contains(newer_minor) && Contains("format 1.7") && Contains("upgrade"));
 }
 
-TEST_CASE("a new run file says format 1.1", "[runfile]") {
+TEST_CASE("a new run file says format 1.2", "[runfile]") {
     const test::ScratchFolder folder;
     const std::string path = write_run(folder, "run.h5");
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -188,5 +188,5 @@ TEST_CASE("a new run file says format 1.1", "[runfile]") {
     H5Aclose(minor_attribute);
     H5Fclose(file);
     CHECK(major == 1);
-    CHECK(minor == 1);
+    CHECK(minor == 2);
 }

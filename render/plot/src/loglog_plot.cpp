@@ -11,6 +11,7 @@ namespace {
 using plot::Style;
 
 void mark(cairo_t* cr, const Style& style, Point p, int kind) {
+    if (kind < 0) return;
     const double size = style.font_size * 0.3;
     cairo_new_path(cr);
     switch (kind % 4) {
@@ -38,8 +39,13 @@ void mark(cairo_t* cr, const Style& style, Point p, int kind) {
     cairo_stroke(cr);
 }
 
-bool drawable(const Point& p) {
-    return p.x > 0 && p.y > 0 && std::isfinite(p.x * p.y);
+bool drawable(const LogLogPlot& plot, const Point& p) {
+    return (plot.linear_x || p.x > 0) && p.y > 0 && std::isfinite(p.x * p.y);
+}
+
+// Where a point lies on the plot's axes: log10 of both, or of y alone.
+Point axes_point(const LogLogPlot& plot, const Point& p) {
+    return {plot.linear_x ? p.x : std::log10(p.x), std::log10(p.y)};
 }
 
 // The decades the points and references span, rounded out to whole decades.
@@ -48,11 +54,12 @@ plot::AxesSpec log_axes(const LogLogPlot& plot) {
     double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
     for (const LogLogSeries& s : plot.series)
         for (const Point& p : s.points)
-            if (drawable(p)) {
-                x_lo = std::min(x_lo, std::log10(p.x));
-                x_hi = std::max(x_hi, std::log10(p.x));
-                y_lo = std::min(y_lo, std::log10(p.y));
-                y_hi = std::max(y_hi, std::log10(p.y));
+            if (drawable(plot, p)) {
+                const Point q = axes_point(plot, p);
+                x_lo = std::min(x_lo, q.x);
+                x_hi = std::max(x_hi, q.x);
+                y_lo = std::min(y_lo, q.y);
+                y_hi = std::max(y_hi, q.y);
             }
     for (const double r : plot.references)
         if (r > 0) {
@@ -61,20 +68,21 @@ plot::AxesSpec log_axes(const LogLogPlot& plot) {
         }
     if (x_lo > x_hi) x_lo = 0, x_hi = 1;
     if (y_lo > y_hi) y_lo = 0, y_hi = 1;
-    spec.x_min = std::floor(x_lo - 0.1);
-    spec.x_max = std::ceil(x_hi + 0.1);
+    spec.x_min = plot.linear_x ? x_lo : std::floor(x_lo - 0.1);
+    spec.x_max = plot.linear_x ? x_hi : std::ceil(x_hi + 0.1);
     spec.y_min = std::floor(y_lo - 0.1);
     spec.y_max = std::ceil(y_hi + 0.1);
-    spec.x_label = "log<sub>10</sub> " + plot.x_label;
+    spec.x_label = plot.linear_x ? plot.x_label : "log<sub>10</sub> " + plot.x_label;
     spec.y_label = "log<sub>10</sub> " + plot.y_label;
     spec.title = plot.title;
     return spec;
 }
 
-void draw_series(cairo_t* cr, const Style& style, const DataToDevice& map, const LogLogSeries& s) {
+void draw_series(cairo_t* cr, const Style& style, const DataToDevice& map, const LogLogPlot& plot,
+                 const LogLogSeries& s) {
     Polyline line;
     for (const Point& p : s.points)
-        if (drawable(p)) line.push_back({std::log10(p.x), std::log10(p.y)});
+        if (drawable(plot, p)) line.push_back(axes_point(plot, p));
     cairo_set_line_width(cr, style.line_width);
     const double dashes[] = {style.line_width * 4, style.line_width * 3};
     cairo_set_dash(cr, dashes, s.dashed ? 2 : 0, 0);
@@ -82,6 +90,28 @@ void draw_series(cairo_t* cr, const Style& style, const DataToDevice& map, const
     cairo_set_dash(cr, nullptr, 0, 0);
     for (const Point& p : line)
         mark(cr, style, map(p.x, p.y), s.mark);
+}
+
+// One row per series with its line style and mark, in the top or the lower right corner.
+void draw_legend(cairo_t* cr, plot::TextPainter& text, const Style& style, const Rect& area,
+                 const LogLogPlot& plot) {
+    const double pad = style.font_size * 0.6, row = text.size("0").y;
+    const bool below = plot.legend_below;
+    const double line_start = area.x + area.width - pad * 5;
+    const std::size_t rows = plot.series.size();
+    for (std::size_t i = 0; i < rows; ++i) {
+        const double k = static_cast<double>(below ? rows - 1 - i : i) + 0.5;
+        const double y = below ? area.y + area.height - pad - row * k : area.y + pad + row * k;
+        const LogLogSeries& s = plot.series[i];
+        const double dashes[] = {style.line_width * 4, style.line_width * 3};
+        cairo_set_dash(cr, dashes, s.dashed ? 2 : 0, 0);
+        cairo_move_to(cr, line_start, y);
+        cairo_line_to(cr, line_start + pad * 4, y);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        mark(cr, style, {line_start + pad * 2, y}, s.mark);
+        text.draw(s.label, line_start - pad * 0.5, y, plot::Anchor::MiddleRight);
+    }
 }
 
 void draw_loglog(cairo_t* cr, plot::TextPainter& text, const Style& style, Rect outer,
@@ -101,23 +131,9 @@ void draw_loglog(cairo_t* cr, plot::TextPainter& text, const Style& style, Rect 
     }
     plot::set_gray(cr, 0);
     for (const LogLogSeries& s : plot.series)
-        draw_series(cr, style, map, s);
+        draw_series(cr, style, map, plot, s);
     cairo_restore(cr);
-    // The legend, top right: one row per series with its line style and mark.
-    const double pad = style.font_size * 0.6, row = text.size("0").y;
-    const double right = map.area.x + map.area.width - pad;
-    for (std::size_t i = 0; i < plot.series.size(); ++i) {
-        const double y = map.area.y + pad + row * (static_cast<double>(i) + 0.5);
-        const LogLogSeries& s = plot.series[i];
-        const double dashes[] = {style.line_width * 4, style.line_width * 3};
-        cairo_set_dash(cr, dashes, s.dashed ? 2 : 0, 0);
-        cairo_move_to(cr, right - pad * 4, y);
-        cairo_line_to(cr, right, y);
-        cairo_stroke(cr);
-        cairo_set_dash(cr, nullptr, 0, 0);
-        mark(cr, style, {right - pad * 2, y}, s.mark);
-        text.draw(s.label, right - pad * 4.5, y, plot::Anchor::MiddleRight);
-    }
+    draw_legend(cr, text, style, map.area, plot);
 }
 
 } // namespace

@@ -175,16 +175,21 @@ AttractorRun find_attractor(const FluxModel& model, State start, const Attractor
 
 namespace {
 
+Parameters with_law(Parameters p, const TemperatureLaw& law) {
+    p.temperature_law = law;
+    return p;
+}
+
 // Trace (hopf) or determinant of the Jacobian at O, made scale-free by K.
-double symmetric_invariant(const System& system, double D, bool hopf) {
-    const FluxModel model(parameters_of(system, D));
+double symmetric_invariant(const System& system, double D, bool hopf, const TemperatureLaw& law) {
+    const FluxModel model(with_law(parameters_of(system, D), law));
     const Matrix J = model.jacobian({0.5, 0.5});
     const double k = model.K();
     return hopf ? (J[0][0] + J[1][1]) / k : (J[0][0] * J[1][1] - J[0][1] * J[1][0]) / (k * k);
 }
 
-double determinant_at_O(const System& system, double D) {
-    return symmetric_invariant(system, D, false);
+double determinant_at_O(const System& system, double D, const TemperatureLaw& law) {
+    return symmetric_invariant(system, D, false, law);
 }
 
 std::vector<StateRange> ranges_of(const std::vector<ScanPoint>& points) {
@@ -201,8 +206,9 @@ std::vector<StateRange> ranges_of(const std::vector<ScanPoint>& points) {
 } // namespace
 
 std::optional<double> locate_symmetric_bifurcation(const System& system, bool hopf, double D0,
-                                                   double D1, double rel_tol) {
-    auto f = [&](double D) { return symmetric_invariant(system, D, hopf); };
+                                                   double D1, double rel_tol,
+                                                   const TemperatureLaw& law) {
+    auto f = [&](double D) { return symmetric_invariant(system, D, hopf, law); };
     const double f0 = f(D0), f1 = f(D1);
     if (f0 == 0) return D0;
     if (f1 == 0) return D1;
@@ -214,12 +220,12 @@ std::optional<double> locate_symmetric_bifurcation(const System& system, bool ho
         boost::math::tools::bisect(f, std::min(D0, D1), std::max(D0, D1), close_enough);
     const double D = 0.5 * (a + b);
     // A Hopf point needs complex eigenvalues there: det > 0 as the trace crosses zero.
-    if (hopf && determinant_at_O(system, D) <= 0) return std::nullopt;
+    if (hopf && determinant_at_O(system, D, law) <= 0) return std::nullopt;
     return D;
 }
 
 Scan scan(const System& system, ScanVariable variable, double from, double to, double step,
-          State start, const AttractorOptions& o) {
+          State start, const AttractorOptions& o, const TemperatureLaw& law) {
     if (!(step > 0) || !(to >= from)) throw InputError("--scan: needs FROM <= TO and STEP > 0");
     const long count = static_cast<long>(std::floor((to - from) / step + 1e-9)) + 1;
     if (count > 100000) throw InputError("--scan: more than 100000 values; use a larger STEP");
@@ -228,8 +234,10 @@ Scan scan(const System& system, ScanVariable variable, double from, double to, d
     for (long k = 0; k < count; ++k) {
         ScanPoint p;
         p.value = from + static_cast<double>(k) * step;
-        const Parameters par = variable == ScanVariable::D ? parameters_of(system, p.value)
-                                                           : parameters_of(system, {}, p.value);
+        const Parameters par =
+            with_law(variable == ScanVariable::D ? parameters_of(system, p.value)
+                                                 : parameters_of(system, {}, p.value),
+                     law);
         p.D = par.D;
         const FluxModel model(par);
         p.fixed_points = model.fixed_points();
@@ -239,9 +247,10 @@ Scan scan(const System& system, ScanVariable variable, double from, double to, d
     s.ranges = ranges_of(s.points);
     for (std::size_t k = 1; k < s.points.size(); ++k) {
         const double D0 = s.points[k - 1].D, D1 = s.points[k].D;
-        if (!s.hopf_D) s.hopf_D = locate_symmetric_bifurcation(system, true, D0, D1, s.tolerance);
+        if (!s.hopf_D)
+            s.hopf_D = locate_symmetric_bifurcation(system, true, D0, D1, s.tolerance, law);
         if (!s.pitchfork_D)
-            s.pitchfork_D = locate_symmetric_bifurcation(system, false, D0, D1, s.tolerance);
+            s.pitchfork_D = locate_symmetric_bifurcation(system, false, D0, D1, s.tolerance, law);
     }
     return s;
 }

@@ -114,15 +114,27 @@ Compartment compartment(const Parameters& p, const Matrix& c, double N1, double 
     return s;
 }
 
-// F_i / N_i = K sqrt(mu / m_i) exp(-D m_i / mu) (1 - exp(-eta D m_i / mu)), for n > 0.
+// ln(mu_i / mu): species i sees mu_i = T_i / alpha in place of mu, T_i its temperature law
+// and alpha = g h / D the paper's T / mu. Exactly 0 for the paper's law, also where mu
+// overflows as a compartment empties.
+double law_log_ratio(const Parameters& p, const Compartment& s, int i) {
+    const TemperatureLaw& law = p.temperature_law;
+    const double scale = std::log(law.scale[i]);
+    if (law.exponent[i] == 1.0) return scale;
+    const double alpha = p.gravity * p.hole_bottom / p.D;
+    return scale + (law.exponent[i] - 1.0) * (std::log(alpha) - std::log(s.inverse_mu));
+}
+
+// F_i / N_i = K sqrt(mu_i / m_i) exp(-D m_i / mu_i) (1 - exp(-eta D m_i / mu_i)), for n > 0.
 double outflow_per_sphere(const Parameters& p, double K, const Compartment& s, int i) {
     const double m = p.species[i].mass;
-    const double a = p.D * m * s.inverse_mu;
+    const double log_ratio = law_log_ratio(p, s, i);
+    const double a = p.D * m * s.inverse_mu * std::exp(-log_ratio);
     const double eta = p.hole_height / p.hole_bottom;
     // sqrt(mu / m) = sqrt(8) Omega M / (S sqrt m), kept finite as n -> 0.
     const double sqrt_mu_over_m =
         std::sqrt(8.0) * p.omega * s.mean_mass / (s.n * s.mean_pair * std::sqrt(m));
-    return K * sqrt_mu_over_m * std::exp(-a) * -std::expm1(-eta * a);
+    return K * sqrt_mu_over_m * std::exp(0.5 * log_ratio) * std::exp(-a) * -std::expm1(-eta * a);
 }
 
 } // namespace
@@ -130,6 +142,10 @@ double outflow_per_sphere(const Parameters& p, double K, const Compartment& s, i
 double FluxModel::mu(double N1, double N2) const {
     const Compartment s = compartment(p_, pair_factor_, N1, N2);
     return s.inverse_mu > 0 ? 1.0 / s.inverse_mu : INFINITY;
+}
+
+double FluxModel::temperature(double N1, double N2) const {
+    return p_.gravity * p_.hole_bottom / p_.D * mu(N1, N2);
 }
 
 double FluxModel::outflow(int i, double N1, double N2) const {
@@ -142,11 +158,12 @@ std::array<double, 2> FluxModel::outflow_gradient(int i, double N1, double N2) c
     const Compartment s = compartment(p_, pair_factor_, N1, N2);
     if (s.n <= 0) return {0.0, 0.0}; // F_i ~ n^2 near the empty compartment
     const double f = outflow_per_sphere(p_, K_, s, i);
-    const double a = p_.D * p_.species[i].mass * s.inverse_mu;
+    const double a = p_.D * p_.species[i].mass * s.inverse_mu * std::exp(-law_log_ratio(p_, s, i));
     const double b = a * eta();
-    // d ln F_i / d ln u, u = 1/mu: -1/2 - a + b / (exp(b) - 1).
+    // d ln F_i / d ln u, u = 1/mu: (-1/2 - a + b / (exp(b) - 1)) d ln u_i / d ln u, where
+    // u_i = 1/mu_i goes as u^exponent_i.
     const double b_term = b > 1e-300 ? b / std::expm1(b) : 1.0;
-    const double dlnF_dlnu = -0.5 - a + b_term;
+    const double dlnF_dlnu = (-0.5 - a + b_term) * p_.temperature_law.exponent[i];
     std::array<double, 2> g{};
     for (int j = 0; j < 2; ++j) {
         double pair_j = 0; // (dS/dN_j) / S * n

@@ -19,6 +19,13 @@ ModelSettings read_model_settings(SceneReader& r) {
     s.field_grid = static_cast<int>(r.integer("model.field_grid", s.field_grid, 2, 1000));
     s.nullcline_samples =
         static_cast<int>(r.integer("model.nullcline_samples", s.nullcline_samples, 10, 100000));
+    for (int i : {kSmall, kLarge}) {
+        const std::string species = i == kSmall ? "model.small" : "model.large";
+        TemperatureLaw& law = s.temperature_law;
+        law.scale[i] =
+            r.number(species + "_temperature_scale", law.scale[i], {0.0, 1e6, true, false});
+        law.exponent[i] = r.number(species + "_temperature_exponent", law.exponent[i], {0.0, 10.0});
+    }
     return s;
 }
 
@@ -43,7 +50,9 @@ nlohmann::json to_json(const Parameters& p, const FluxModel& model) {
             {"N", N1 + N2},
             {"Psi", N1 / N2},
             {"radius", {p.species[kSmall].radius, p.species[kLarge].radius}},
-            {"mass", {p.species[kSmall].mass, p.species[kLarge].mass}}};
+            {"mass", {p.species[kSmall].mass, p.species[kLarge].mass}},
+            {"temperature_law",
+             {{"scale", p.temperature_law.scale}, {"exponent", p.temperature_law.exponent}}}};
 }
 
 nlohmann::json to_json(const FixedPoint& fp) {

@@ -167,6 +167,10 @@ struct Run::Impl {
             *sim, Schedule(o.energy_interval, start, at_start), *writer));
         own.push_back(
             std::make_unique<FrameSampler>(Schedule(o.frame_interval, start, at_start), *writer));
+        if (o.profile_interval > 0)
+            own.push_back(std::make_unique<ProfileSampler>(
+                *sim, Schedule(o.profile_interval, start, at_start), o.profile_bin_height,
+                *writer));
         own.push_back(std::make_unique<CheckpointSampler>(
             *sim, Schedule(o.checkpoint_interval, start, false), *writer));
         own.push_back(std::make_unique<Watchdog>(*sim, header.scene));

@@ -1,5 +1,8 @@
 #include "granclock/samplers.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace granclock {
 
 void CountSampler::capture(const Trajectory&, RunLog& log) {
@@ -20,6 +23,28 @@ void FrameSampler::capture(const Trajectory& trajectory, RunLog&) {
     frame.floor_height = trajectory.floor_height();
     trajectory.positions(frame.positions);
     writer_.append_frame(frame);
+    schedule_.advance();
+}
+
+ProfileSampler::ProfileSampler(const Simulator& sim, Schedule schedule, double bin_height,
+                               RunWriter& writer)
+    : sim_(sim), schedule_(schedule), bin_height_(bin_height),
+      bin_count_(profile_bin_count(writer.header().scene)), writer_(writer) {}
+
+void ProfileSampler::capture(const Trajectory& trajectory, RunLog&) {
+    ProfileSample sample;
+    sample.time = trajectory.time();
+    sample.bins.resize(2 * 2 * bin_count_);
+    const double divider = sim_.system().container.divider_x();
+    for (int i = 0; i < sim_.particle_count(); ++i) {
+        const std::array<double, 3> x = sim_.position_of(i);
+        const std::size_t side = x[0] < divider ? kLeftSide : kRightSide;
+        const auto bin = static_cast<std::size_t>(
+            std::clamp(std::floor(x[2] / bin_height_), 0.0, static_cast<double>(bin_count_ - 1)));
+        sample.bins[profile_index(side, sim_.species_of(i), bin, bin_count_)].add_velocity(
+            sim_.velocity_of(i));
+    }
+    writer_.append_profile(sample);
     schedule_.advance();
 }
 

@@ -47,6 +47,8 @@ void write_parameters(const h5::Group& group, const Scene& scene) {
         {"output.frame_interval", scene.outputs.frame_interval},
         {"output.energy_interval", scene.outputs.energy_interval},
         {"output.checkpoint_interval", scene.outputs.checkpoint_interval},
+        {"output.profile_interval", scene.outputs.profile_interval},
+        {"output.profile_bin_height", scene.outputs.profile_bin_height},
         {"engine.cell_size", scene.engine.cell_size},
         {"engine.rebase_interval", scene.engine.rebase_interval},
     };
@@ -237,6 +239,15 @@ Series::Spec Series::crossings_spec() {
              {"from", H5T_NATIVE_UINT8, {}, storage}}};
 }
 
+Series::Spec Series::profiles_spec(hsize_t bins) {
+    // About 64 KiB of moments a chunk; the empty bins high up compress to nearly nothing.
+    const hsize_t row_doubles = 2 * 2 * bins * kProfileMoments;
+    const h5::RowStorage moments{std::max<hsize_t>(1, 8192 / row_doubles), 4};
+    return {"profiles",
+            {{"time", H5T_NATIVE_DOUBLE, {}, h5::RowStorage{1024, 0}},
+             {"moments", H5T_NATIVE_DOUBLE, {2, 2, bins, kProfileMoments}, moments}}};
+}
+
 Series Series::create(const h5::Group& root, const Spec& spec) {
     const h5::Group group = root.create_group(spec.group);
     std::vector<h5::Dataset> columns;
@@ -383,6 +394,8 @@ std::uint64_t run_file_bytes(const Scene& scene, double time) {
                                  runfile::samples_by(o.energy_interval, time)) +
            runfile::series_bytes(Series::frames_spec(n),
                                  runfile::samples_by(o.frame_interval, time)) +
+           runfile::series_bytes(Series::profiles_spec(profile_bin_count(scene)),
+                                 runfile::samples_by(o.profile_interval, time)) +
            // Passages through the hole come at the gas's own rate: one chunk is allowed for.
            runfile::series_bytes(Series::crossings_spec(), 1);
 }

@@ -12,8 +12,8 @@ inline constexpr const char* kFormat = "granclock-run";
 // The layout's version, major.minor (docs/runfile.md): a reader reads every minor of its
 // major, older and newer, since a minor only adds what older readers may ignore.
 inline constexpr std::int64_t kFormatMajor = 1;
-// 1.1 added /crossings and a checksum on every dataset.
-inline constexpr std::int64_t kFormatMinor = 1;
+// 1.1 added /crossings and a checksum on every dataset, 1.2 /profiles.
+inline constexpr std::int64_t kFormatMinor = 2;
 
 // Opens a file and checks that it is a granclock run file this version reads; throws
 // InputError naming the file otherwise.
@@ -48,6 +48,7 @@ class Series {
     static Spec energy_spec();
     static Spec frames_spec(hsize_t particles);
     static Spec crossings_spec();
+    static Spec profiles_spec(hsize_t bins);
 
     static Series create(const h5::Group& root, const Spec& spec);
     static Series open(const h5::Group& root, const Spec& spec);
@@ -74,6 +75,7 @@ enum CountColumn : std::size_t { kCountTime, kCountLeft, kCountRight };
 enum EnergyColumn : std::size_t { kEnergyTime, kEnergyKinetic, kEnergyPotential };
 enum FrameColumn : std::size_t { kFrameTime, kFrameFloor, kFramePositions };
 enum CrossingColumn : std::size_t { kCrossingTime, kCrossingSpecies, kCrossingFrom };
+enum ProfileColumn : std::size_t { kProfileTimeColumn, kProfileMomentsColumn };
 
 bool has_checkpoint(const h5::Group& root);
 double checkpoint_time(const h5::Group& root);

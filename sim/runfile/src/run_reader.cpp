@@ -18,6 +18,7 @@ struct RunReader::Impl {
     Series energy;
     Series frames;
     std::optional<Series> crossings; // none in files of format 1.0
+    std::optional<Series> profiles;  // only in runs that asked for them
 
     const std::string& file() const { return root.file(); }
 };
@@ -73,9 +74,13 @@ RunReader::RunReader(const std::string& path) {
     std::optional<Series> crossings;
     if (root.contains(Series::crossings_spec().group))
         crossings.emplace(Series::open(root, Series::crossings_spec()));
-    impl_ =
-        std::make_unique<Impl>(Impl{std::move(root), std::move(header), std::move(counts),
-                                    std::move(energy), std::move(frames), std::move(crossings)});
+    std::optional<Series> profiles;
+    if (root.contains("profiles"))
+        profiles.emplace(
+            Series::open(root, Series::profiles_spec(profile_bin_count(header.scene))));
+    impl_ = std::make_unique<Impl>(Impl{std::move(root), std::move(header), std::move(counts),
+                                        std::move(energy), std::move(frames), std::move(crossings),
+                                        std::move(profiles)});
 }
 
 RunReader::RunReader(RunReader&&) noexcept = default;
@@ -176,6 +181,33 @@ std::vector<HoleCrossing> RunReader::crossings() const {
         crossings[i] = {time[i], species[i], from[i]};
     }
     return crossings;
+}
+
+bool RunReader::has_profiles() const {
+    return impl_->profiles.has_value();
+}
+
+std::vector<ProfileSample> RunReader::profiles() const {
+    if (!impl_->profiles) return {};
+    const Series& series = *impl_->profiles;
+    const hsize_t n = series.samples();
+    const auto time = series.column(runfile::kProfileTimeColumn).read<double>(0, n);
+    check_time_order(impl_->file(), "/profiles", time, true);
+    const auto moments = series.column(runfile::kProfileMomentsColumn).read<double>(0, n);
+    const std::size_t bins = 2 * 2 * profile_bin_count(impl_->header.scene);
+    if (moments.size() != n * bins * kProfileMoments)
+        refuse(impl_->file(), "/profiles/moments",
+               "a shape that is not the " + std::to_string(bins) + " bins of each sample");
+    std::vector<ProfileSample> samples(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        samples[k].time = time[k];
+        samples[k].bins.resize(bins);
+        for (std::size_t b = 0; b < bins; ++b)
+            std::copy_n(moments.begin() +
+                            static_cast<std::ptrdiff_t>((k * bins + b) * kProfileMoments),
+                        kProfileMoments, samples[k].bins[b].sum.begin());
+    }
+    return samples;
 }
 
 } // namespace granclock

@@ -32,6 +32,7 @@ struct RunWriter::Impl {
         Series energy;
         Series frames;
         std::optional<Series> crossings; // absent in a resumed file of format 1.0
+        std::optional<Series> profiles;  // only when the scene asks for them
     };
 
     Impl(RunHeader run_header, const std::string& path)
@@ -50,6 +51,7 @@ struct RunWriter::Impl {
         flush_crossings();
     }
     std::size_t particles() const { return header.species.size(); }
+    std::size_t profile_bins() const { return profile_bin_count(header.scene); }
 
     // Runs one write; after a failed one the file is not written again (HDF5 would retry
     // the failed writes on every flush).
@@ -204,9 +206,13 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
         Series energy = Series::create(root, Series::energy_spec());
         Series frames = Series::create(root, Series::frames_spec(impl->particles()));
         Series crossings = Series::create(root, Series::crossings_spec());
+        std::optional<Series> profiles;
+        if (header.scene.outputs.profile_interval > 0)
+            profiles.emplace(Series::create(root, Series::profiles_spec(impl->profile_bins())));
         root.flush_file();
         impl->file.emplace(Impl::OpenFile{std::move(root), std::move(counts), std::move(energy),
-                                          std::move(frames), std::move(crossings)});
+                                          std::move(frames), std::move(crossings),
+                                          std::move(profiles)});
     } catch (...) {
         discard_file(impl->partial_file); // nothing worth keeping was written yet
         throw;
@@ -215,6 +221,11 @@ RunWriter RunWriter::create(const std::string& path, const RunHeader& header) {
 }
 
 namespace {
+
+std::optional<Series> open_if_present(const h5::Group& root, const Series::Spec& spec) {
+    if (!root.contains(spec.group)) return std::nullopt;
+    return Series::open(root, spec);
+}
 
 // The header of the run in `file`, which must be one this version can continue.
 RunHeader continuable_header(const std::string& file) {
@@ -295,18 +306,19 @@ RunWriter RunWriter::resume(const std::string& path) {
     Series counts = Series::open(root, Series::counts_spec());
     Series energy = Series::open(root, Series::energy_spec());
     Series frames = Series::open(root, Series::frames_spec(impl->particles()));
-    std::optional<Series> crossings;
-    if (root.contains(Series::crossings_spec().group))
-        crossings.emplace(Series::open(root, Series::crossings_spec()));
-    for (Series* series : {&counts, &energy, &frames})
+    std::optional<Series> crossings = open_if_present(root, Series::crossings_spec());
+    std::optional<Series> profiles =
+        open_if_present(root, Series::profiles_spec(impl->profile_bins()));
+    std::vector<Series*> kept{&counts, &energy, &frames};
+    for (std::optional<Series>* optional : {&crossings, &profiles})
+        if (*optional) kept.push_back(&**optional);
+    for (Series* series : kept)
         series->truncate_after(resumed_at);
-    if (crossings) crossings->truncate_after(resumed_at);
     // What the continued run keeps is read once: damage refuses the resume now, rather
     // than going into the finished file or failing the run later.
     try {
-        for (const Series* series : {&counts, &energy, &frames})
+        for (const Series* series : kept)
             series->read_through();
-        if (crossings) crossings->read_through();
     } catch (const DamagedFile& damage) {
         if (source == path) discard_file(impl->partial_file); // the copy made here
         throw InputError(std::string(damage.what()) +
@@ -318,7 +330,8 @@ RunWriter RunWriter::resume(const std::string& path) {
     root.flush_file();
     impl->last_checkpoint = resumed_at;
     impl->file.emplace(Impl::OpenFile{std::move(root), std::move(counts), std::move(energy),
-                                      std::move(frames), std::move(crossings)});
+                                      std::move(frames), std::move(crossings),
+                                      std::move(profiles)});
     return RunWriter(std::move(impl));
 }
 
@@ -354,6 +367,20 @@ void RunWriter::append_frame(const FrameData& frame) {
         frames.column(runfile::kFrameTime).append(&frame.time, 1);
         frames.column(runfile::kFrameFloor).append(&frame.floor_height, 1);
         frames.column(runfile::kFramePositions).append(frame.positions.data(), 1);
+    });
+}
+
+void RunWriter::append_profile(const ProfileSample& profile) {
+    std::optional<Series>& profiles = impl_->open_file().profiles;
+    if (!profiles) return;
+    const std::size_t expected = 2 * 2 * impl_->profile_bins();
+    if (profile.bins.size() != expected)
+        throw RunError(impl_->partial_file + ": /profiles/moments: a sample of " +
+                       std::to_string(profile.bins.size()) + " bins for a run of " +
+                       std::to_string(expected));
+    impl_->guarded([&] {
+        profiles->column(runfile::kProfileTimeColumn).append(&profile.time, 1);
+        profiles->column(runfile::kProfileMomentsColumn).append(profile.bins.front().sum.data(), 1);
     });
 }
 

@@ -154,12 +154,16 @@ Outputs read_outputs(SceneReader& r) {
     o.energy_interval = r.number("output.energy_interval", o.energy_interval, non_negative());
     o.checkpoint_interval =
         r.number("output.checkpoint_interval", o.checkpoint_interval, non_negative());
+    o.profile_interval = r.number("output.profile_interval", o.profile_interval, non_negative());
+    o.profile_bin_height =
+        r.number("output.profile_bin_height", o.profile_bin_height, {0.0, 1e6, true, false});
     o.file = r.text("output.file", o.file);
     const std::pair<const char*, double> intervals[] = {
         {"output.count_interval", o.count_interval},
         {"output.frame_interval", o.frame_interval},
         {"output.energy_interval", o.energy_interval},
-        {"output.checkpoint_interval", o.checkpoint_interval}};
+        {"output.checkpoint_interval", o.checkpoint_interval},
+        {"output.profile_interval", o.profile_interval}};
     for (const auto& [key, interval] : intervals)
         if (interval > 0 && interval < kFinestInterval * o.duration)
             throw r.error(key, "must be 0 (none) or " +
@@ -168,6 +172,17 @@ Outputs read_outputs(SceneReader& r) {
                                    "the round-off of the run's times, and samples pile up at one "
                                    "time");
     return o;
+}
+
+// A profile bin's sums are kept per sample: more bins than this cost memory and file
+// space and leave each bin nearly empty.
+constexpr std::size_t kMostProfileBins = 10000;
+
+void check_profile_bins(SceneReader& r, const Scene& scene) {
+    if (scene.outputs.profile_interval > 0 && profile_bin_count(scene) > kMostProfileBins)
+        throw r.error("output.profile_bin_height",
+                      "must be at least container.height / " + std::to_string(kMostProfileBins) +
+                          " = " + std::to_string(scene.system.container.height / kMostProfileBins));
 }
 
 Limits read_limits(SceneReader& r) {
@@ -210,6 +225,7 @@ Scene read_scene(SceneReader& r) {
     check_drive(r, scene.system);
     scene.initial = read_initial(r, scene.system);
     scene.outputs = read_outputs(r);
+    check_profile_bins(r, scene);
     scene.limits = read_limits(r);
     scene.engine.cell_size = r.number("engine.cell_size", scene.engine.cell_size, non_negative());
     scene.engine.rebase_interval =

@@ -1,5 +1,6 @@
-// Error against cost: a few series of points on log-log axes, each joined by a line and
-// marked, with a legend and optional horizontal reference lines (e.g. a 5% error).
+// Error against cost: a few series of points on log-log axes (or a linear x axis), each
+// joined by a line and marked, with a legend and optional horizontal reference lines
+// (e.g. a 5% error).
 #pragma once
 
 #include "granclock/plot.hpp"
@@ -13,12 +14,14 @@ struct LogLogSeries {
     std::string label;         // Pango markup, in the legend
     std::vector<Point> points; // x, y > 0; others are left out
     bool dashed = false;       // e.g. estimated errors dashed beside measured spreads
-    int mark = 0;              // 0 disc, 1 square, 2 triangle, 3 diamond
+    int mark = 0;              // 0 disc, 1 square, 2 triangle, 3 diamond; -1 none (a line)
 };
 
 struct LogLogPlot {
     std::vector<LogLogSeries> series;
     std::vector<double> references; // y values drawn as thin gray lines
+    bool linear_x = false;          // x linear, y logarithmic (an exponential is a line)
+    bool legend_below = false;      // lower right, where falling data leave room; else top right
     std::string x_label, y_label, title;
 };
 

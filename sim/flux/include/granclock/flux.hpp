@@ -22,6 +22,17 @@ namespace granclock::flux {
 using State = std::array<double, 2>;                 // (n_{1l}, n_{2l})
 using Matrix = std::array<std::array<double, 2>, 2>; // row i: d(dn_il/dt)/dn_jl
 
+// The temperature each species' outflow sees: T_i = scale_i * T^exponent_i, T the
+// paper's law v_b^2 mu / [16 pi (1 - e^2)^2]. Scale 1 and exponent 1 are the paper's model;
+// `granclock assumptions` fits others to a run's temperatures (docs/flux-assumptions.md).
+struct TemperatureLaw {
+    std::array<double, 2> scale{1.0, 1.0};
+    std::array<double, 2> exponent{1.0, 1.0};
+    bool is_papers() const {
+        return scale == std::array{1.0, 1.0} && exponent == std::array{1.0, 1.0};
+    }
+};
+
 // What the model needs from a System, with D fixed
 // (docs/physics.md: D = 16 pi g h (1-e^2)^2 / v_b^2).
 struct Parameters {
@@ -34,6 +45,7 @@ struct Parameters {
     std::array<Species, 2> species{Species{1, 1, 380}, Species{2, 8, 20}};
     double D = 0;           // control parameter
     double floor_speed = 0; // v_b in simulation units, consistent with D
+    TemperatureLaw temperature_law;
 };
 
 // D of a drive: 16 pi g h (1-e^2)^2 / v_b^2.
@@ -75,6 +87,9 @@ class FluxModel {
 
     // mu(N1, N2) of one compartment (populations, not fractions); +inf when it is empty.
     double mu(double N1, double N2) const;
+    // The paper's granular temperature of a compartment, k_B T = v_b^2 mu / [16 pi (1-e^2)^2]
+    // (= g h mu / D); +inf when it is empty. The temperature law scales it per species.
+    double temperature(double N1, double N2) const;
     // F_i(N1, N2): spheres of species i leaving a compartment per unit time. 0 if empty.
     double outflow(int species, double N1, double N2) const;
 
@@ -202,11 +217,12 @@ struct Scan {
 };
 
 Scan scan(const System& system, ScanVariable variable, double from, double to, double step,
-          State start, const AttractorOptions& o);
+          State start, const AttractorOptions& o, const TemperatureLaw& law = {});
 
 // D where the Jacobian at O satisfies `trace`(=true) or det (=false) = 0, between D0 and D1
 // (a sign change is required), to relative tolerance `rel_tol`.
 std::optional<double> locate_symmetric_bifurcation(const System& system, bool hopf, double D0,
-                                                   double D1, double rel_tol);
+                                                   double D1, double rel_tol,
+                                                   const TemperatureLaw& law = {});
 
 } // namespace granclock::flux

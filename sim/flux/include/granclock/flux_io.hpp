@@ -15,8 +15,9 @@ namespace granclock::flux {
 // refuses unknown model.* keys.
 struct ModelSettings {
     AttractorOptions attractor;
-    int field_grid = 21;         // vector-field points per axis (Fig. 3)
-    int nullcline_samples = 400; // rows scanned for each nullcline
+    int field_grid = 21;            // vector-field points per axis (Fig. 3)
+    int nullcline_samples = 400;    // rows scanned for each nullcline
+    TemperatureLaw temperature_law; // model.{small,large}_temperature_{scale,exponent}
 };
 ModelSettings read_model_settings(SceneReader& reader);
 

@@ -1,4 +1,4 @@
-// The samplers of a run's own outputs: counts, energies, frames and checkpoints. (The
+// The samplers of a run's own outputs: counts, energies, frames, profiles and checkpoints. (The
 // pictures, stills and the live movie, are samplers of the capture library.)
 #pragma once
 
@@ -63,6 +63,22 @@ class FrameSampler final : public Sampler {
 
   private:
     Schedule schedule_;
+    RunWriter& writer_;
+};
+
+// Height profiles (granclock/profile.hpp): each sphere's velocity added to the bin of
+// its compartment, species and height.
+class ProfileSampler final : public Sampler {
+  public:
+    ProfileSampler(const Simulator& sim, Schedule schedule, double bin_height, RunWriter& writer);
+    double next_time() const override { return schedule_.next(); }
+    void capture(const Trajectory& trajectory, RunLog&) override;
+
+  private:
+    const Simulator& sim_;
+    Schedule schedule_;
+    double bin_height_;
+    std::size_t bin_count_;
     RunWriter& writer_;
 };
 

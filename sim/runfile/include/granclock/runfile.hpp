@@ -2,6 +2,7 @@
 // The layout is documented in docs/runfile.md.
 #pragma once
 
+#include "granclock/profile.hpp"
 #include "granclock/scene.hpp"
 #include "granclock/simulator.hpp"
 
@@ -69,6 +70,9 @@ class RunWriter {
     void append_counts(const Counts& counts);
     void append_energy(const Energy& energy);
     void append_frame(const FrameData& frame);
+    // Written only when the scene asks for profiles (output.profile_interval > 0); a
+    // resumed file without /profiles gets none.
+    void append_profile(const ProfileSample& profile);
     // A passage through the hole. A resumed file of format 1.0 has no /crossings and
     // gets none, so that it never holds only part of them.
     void append_crossing(const HoleCrossing& crossing);
@@ -113,6 +117,11 @@ class RunReader {
     bool has_crossings() const;
     // Every passage through the hole, in time order (empty without has_crossings()).
     std::vector<HoleCrossing> crossings() const;
+    // False unless the run asked for profiles (output.profile_interval).
+    bool has_profiles() const;
+    // Every profile sample, in time order; bins as in profile_index() with
+    // profile_bin_count(header().scene) bins.
+    std::vector<ProfileSample> profiles() const;
 
   private:
     struct Impl;

@@ -5,6 +5,8 @@
 #include "granclock/scene_reader.hpp"
 #include "granclock/system.hpp"
 
+#include <cmath>
+#include <cstddef>
 #include <string>
 
 namespace granclock {
@@ -16,6 +18,8 @@ struct Outputs {
     double frame_interval = 0.0;      // positions of all spheres
     double energy_interval = 0.0;     // total energy samples
     double checkpoint_interval = 0.0; // full state (always one at the end)
+    double profile_interval = 0.0;    // height profiles of density and velocity moments
+    double profile_bin_height = 5.0;  // their bins, from z = 0 to the ceiling
     std::string file;                 // run file; empty: out/<name>.h5
 };
 
@@ -39,6 +43,12 @@ struct Scene {
     EngineOptions engine;
     Limits limits;
 };
+
+// The height bins of the profiles (output.profile_bin_height), floor to ceiling.
+inline std::size_t profile_bin_count(const Scene& scene) {
+    return static_cast<std::size_t>(
+        std::ceil(scene.system.container.height / scene.outputs.profile_bin_height - 1e-9));
+}
 
 // Reads the keys of the simulator's tables ([container], [small], [large],
 // [collisions], [drive], [initial], [output], [engine], [limits]) and checks them
