@@ -82,3 +82,55 @@ TEST_CASE("granclock flux refuses a run file that keeps no passages", "[cli]") {
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("v1-ci-small.h5") && Contains("format 1.0"));
 }
+
+TEST_CASE("granclock assumptions measures the gas of a run with profiles", "[cli]") {
+    const std::string run = in_scratch("profiles.h5");
+    REQUIRE(run_granclock("run '" + ci_scene() +
+                          "' --set output.duration=2000 --set output.profile_interval=2 --out '" +
+                          run + "' --quiet")
+                .exit_code == 0);
+    const json report = run_json("assumptions --json --min-time 0 '" + run + "'");
+    CHECK(report.at("from").get<double>() == Approx(400));
+    CHECK(report.at("samples").get<int>() == 801); // t = 400, 402, ..., 2000
+    // Each sample's two compartments hold every sphere.
+    const json& sides = report.at("compartments");
+    REQUIRE(sides.size() == 2);
+    for (const auto& [name, count] : {std::pair{"small", 90.0}, std::pair{"large", 10.0}}) {
+        double total = 0;
+        for (const json& side : sides)
+            total +=
+                side.at("species").at(name).at("whole").at("population").at("value").get<double>();
+        CHECK(total == Approx(count).epsilon(1e-12));
+    }
+    // The outflows, from the paper's model to the measured effusion, each with its fit.
+    const json& outflow = report.at("outflow");
+    REQUIRE(outflow.size() == 5);
+    CHECK(outflow.front().at("model") == "the paper's model");
+    for (const json& row : outflow) {
+        INFO(row.dump());
+        CHECK(row.at("bins").get<int>() > 0);
+        CHECK(row.at("scale").get<double>() > 0);
+    }
+    // The text names every assumption, and the law as keys `granclock model` takes.
+    const Result text = run_granclock("assumptions '" + run + "'");
+    REQUIRE(text.exit_code == 0);
+    for (const char* heading : {"1. Equipartition", "2. Barometric heights",
+                                "3. Maxwellian and isotropic", "4. Temperature law", "5. Outflow"})
+        CHECK_THAT(text.out, Contains(heading));
+    CHECK_THAT(text.out, Contains("--set model.small_temperature_scale="));
+}
+
+TEST_CASE("granclock assumptions says which key turns profiles on", "[cli]") {
+    const Result r = run_granclock("assumptions '" + ci_run() + "'");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains(ci_run()) && Contains("output.profile_interval"));
+    CHECK(r.out.empty());
+
+    const std::string short_run = in_scratch("short-profiles.h5");
+    REQUIRE(run_granclock("run '" + ci_scene() + "' --set output.duration=20 --set " +
+                          "output.profile_interval=5 --out '" + short_run + "' --quiet")
+                .exit_code == 0);
+    const Result too_short = run_granclock("assumptions '" + short_run + "'");
+    CHECK(too_short.exit_code == 2);
+    CHECK_THAT(too_short.err, Contains("5 profile samples") && Contains("need 20"));
+}

@@ -41,6 +41,22 @@ double reference_outflow(const Parameters& p, int i, double N1, double N2) {
            (1 - std::exp(-eta * p.D * m / mu));
 }
 
+// The Jacobian at n against central differences of the rates.
+void check_jacobian(const FluxModel& model, const State& n) {
+    const Matrix J = model.jacobian(n);
+    for (int j = 0; j < 2; ++j) {
+        const double h = 1e-6;
+        State a = n, b = n;
+        a[j] += h;
+        b[j] -= h;
+        const State ra = model.rates(a), rb = model.rates(b);
+        for (int i = 0; i < 2; ++i) {
+            const double fd = (ra[i] - rb[i]) / (2 * h);
+            CHECK(J[i][j] == Approx(fd).epsilon(1e-5).margin(1e-9 * std::abs(J[0][0])));
+        }
+    }
+}
+
 } // namespace
 
 TEST_CASE("mu of one species is m Omega^2 / (N^2 r^4)", "[flux]") {
@@ -74,21 +90,51 @@ TEST_CASE("an empty compartment has no outflow, and the flux vanishes continuous
 TEST_CASE("the Jacobian matches central differences of the rates", "[flux]") {
     for (double D : {10.0, 144.0, 1000.0}) {
         const FluxModel model = paper_model(D);
-        for (State n : {State{0.5, 0.5}, State{0.3, 0.8}, State{0.9, 0.05}, State{0.02, 0.6}}) {
-            const Matrix J = model.jacobian(n);
-            for (int j = 0; j < 2; ++j) {
-                const double h = 1e-6;
-                State a = n, b = n;
-                a[j] += h;
-                b[j] -= h;
-                const State ra = model.rates(a), rb = model.rates(b);
-                for (int i = 0; i < 2; ++i) {
-                    const double fd = (ra[i] - rb[i]) / (2 * h);
-                    CHECK(J[i][j] == Approx(fd).epsilon(1e-5).margin(1e-9 * std::abs(J[0][0])));
-                }
-            }
+        for (State n : {State{0.5, 0.5}, State{0.3, 0.8}, State{0.9, 0.05}, State{0.02, 0.6}})
+            check_jacobian(model, n);
+    }
+}
+
+TEST_CASE("a temperature law scale c is the paper's model shaken sqrt(c) times faster", "[flux]") {
+    // T = c v_b^2 mu / [16 pi (1-e^2)^2] is the paper's T at the floor speed v_b sqrt(c):
+    // D becomes D / c and K grows by sqrt(c), and mu does not change.
+    const double c = 2.5;
+    Parameters scaled = parameters_of(System{}, 144.0);
+    scaled.temperature_law.scale = {c, c};
+    const FluxModel with_law(scaled);
+    const FluxModel faster(parameters_of(System{}, 144.0 / c));
+    REQUIRE(faster.parameters().floor_speed ==
+            Approx(scaled.floor_speed * std::sqrt(c)).epsilon(1e-12));
+    for (auto [N1, N2] : {std::pair{190.0, 10.0}, {10.0, 19.0}, {379.0, 0.5}})
+        for (int i : {0, 1})
+            CHECK(with_law.outflow(i, N1, N2) == Approx(faster.outflow(i, N1, N2)).epsilon(1e-12));
+    const Matrix a = with_law.jacobian({0.3, 0.8}), b = faster.jacobian({0.3, 0.8});
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+            CHECK(a[i][j] == Approx(b[i][j]).epsilon(1e-10));
+}
+
+TEST_CASE("a temperature law's exponent enters F_i as T_i = scale T^exponent", "[flux]") {
+    Parameters p = parameters_of(System{}, 144.0);
+    p.temperature_law = {{6.5, 6.5}, {0.2, 0.4}};
+    const FluxModel model(p);
+    const FluxModel paper(parameters_of(System{}, 144.0));
+    for (auto [N1, N2] : {std::pair{190.0, 10.0}, {60.0, 19.0}}) {
+        for (int i : {0, 1}) {
+            // The paper's formula at mu_i = T_i / alpha, alpha = g h / D.
+            const double alpha = p.gravity * p.hole_bottom / p.D;
+            const double t = p.temperature_law.scale[i] *
+                             std::pow(paper.temperature(N1, N2), p.temperature_law.exponent[i]);
+            const double m = p.species[i].mass, mu = t / alpha;
+            const double K = model.K(), eta = model.eta();
+            const double expected = K * (i == 0 ? N1 : N2) * std::sqrt(mu / m) *
+                                    std::exp(-p.D * m / mu) * (1 - std::exp(-eta * p.D * m / mu));
+            CHECK(model.outflow(i, N1, N2) == Approx(expected).epsilon(1e-10));
         }
     }
+    // Its Jacobian against central differences.
+    for (State n : {State{0.5, 0.5}, State{0.3, 0.8}, State{0.9, 0.05}})
+        check_jacobian(model, n);
 }
 
 TEST_CASE("fixed points: O always, zero residual, closed under n -> 1 - n", "[flux]") {

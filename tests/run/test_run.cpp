@@ -235,3 +235,76 @@ TEST_CASE("a damaged checkpoint is refused with the first bad sphere, not resume
         CHECK_THROWS_AS(Run::resume(path), InputError);
     }
 }
+
+TEST_CASE("a run's height profiles hold its populations and its kinetic energy", "[run]") {
+    const test::ScratchFolder scratch("run");
+    const std::string path = scratch.file("profiles.h5");
+    Run run = Run::create(header_for({"output.profile_interval=10", "output.energy_interval=10",
+                                      "output.count_interval=10", "output.profile_bin_height=7"}),
+                          path);
+    REQUIRE(run_to_end(run).kind == RunOutcome::Kind::Finished);
+    const RunReader reader(path);
+    REQUIRE(reader.has_profiles());
+    const auto profiles = reader.profiles();
+    const auto counts = reader.counts();
+    const auto energies = reader.energies();
+    const Scene& scene = reader.header().scene;
+    const std::size_t bins = profile_bin_count(scene);
+    CHECK(bins == 22);              // 150 / 7, the last bin reaching past the ceiling
+    REQUIRE(profiles.size() == 24); // t = 0, 10, ..., 230
+    REQUIRE(counts.size() == profiles.size());
+    REQUIRE(energies.size() == profiles.size());
+    for (std::size_t k = 0; k < profiles.size(); ++k) {
+        INFO("sample " << k);
+        CHECK(profiles[k].time == counts[k].time);
+        double kinetic = 0;
+        for (std::size_t side = 0; side < 2; ++side)
+            for (std::size_t species = 0; species < 2; ++species) {
+                MomentSums sums;
+                for (std::size_t b = 0; b < bins; ++b)
+                    sums += profiles[k].bins[profile_index(side, species, b, bins)];
+                const auto& n = side == kLeftSide ? counts[k].left : counts[k].right;
+                CHECK(sums.count() == n[species]);
+                const double m = scene.system.species[species].mass;
+                kinetic +=
+                    0.5 * m * (sums.sum[kMomentVx2] + sums.sum[kMomentVy2] + sums.sum[kMomentVz2]);
+            }
+        CHECK(kinetic == Approx(energies[k].kinetic).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("a run without output.profile_interval keeps no profiles", "[run]") {
+    const test::ScratchFolder scratch("run");
+    const std::string path = scratch.file("plain.h5");
+    Run run = Run::create(header_for({}), path);
+    REQUIRE(run_to_end(run).kind == RunOutcome::Kind::Finished);
+    const RunReader reader(path);
+    CHECK_FALSE(reader.has_profiles());
+    CHECK(reader.profiles().empty());
+}
+
+TEST_CASE("a resumed run's profiles are the uninterrupted run's", "[run]") {
+    const test::ScratchFolder scratch("run");
+    const std::vector<std::string> sets{"output.profile_interval=5",
+                                        "output.checkpoint_interval=40"};
+    const std::string whole_path = scratch.file("whole.h5");
+    Run whole = Run::create(header_for(sets), whole_path);
+    REQUIRE(run_to_end(whole).kind == RunOutcome::Kind::Finished);
+
+    const std::string split_path = scratch.file("split.h5");
+    {
+        Run first = Run::create(header_for(sets), split_path);
+        // A stop asked part-way goes on to the next rebase boundary (t = 120).
+        const auto late = [&] { return first.simulator().time() > 105; };
+        REQUIRE(first.execute(late, {}).kind == RunOutcome::Kind::Stopped);
+    }
+    Run rest = Run::resume(split_path);
+    REQUIRE(run_to_end(rest).kind == RunOutcome::Kind::Finished);
+    const auto a = RunReader(whole_path).profiles(), b = RunReader(split_path).profiles();
+    REQUIRE(a.size() == b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        REQUIRE(a[k].time == b[k].time);
+        for (std::size_t j = 0; j < a[k].bins.size(); ++j)
+            REQUIRE(a[k].bins[j].sum == b[k].bins[j].sum);
+    }
+}

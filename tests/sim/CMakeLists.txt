@@ -3,7 +3,7 @@ granclock_add_test(test_engine
           test_statistics.cpp test_reproducibility.cpp test_populations.cpp
           test_period.cpp test_calendar.cpp test_slot_lists.cpp test_sinusoidal_floor.cpp
           test_triangle_floor.cpp
-          test_hole_flux.cpp
+          test_hole_flux.cpp test_gas_profiles.cpp
   LIBS granclock_engine granclock_scene granclock_analysis
   LABELS unit)
 target_include_directories(test_engine PRIVATE ${PROJECT_SOURCE_DIR}/sim/engine/src)
