@@ -87,7 +87,7 @@ std::vector<OutflowRow> outflow_rows(const AssumptionArgs& a, const RunReader& r
          scale_of(measured_outflow(c.pools, system, OutflowStep::MeasuredTemperature))},
         {"measured share in the hole's band",
          scale_of(measured_outflow(c.pools, system, OutflowStep::MeasuredHoleShare))},
-        {"effusion: band density x mean |v_x| / 2",
+        {"effusion at the band's density and mean speed",
          scale_of(measured_outflow(c.pools, system, OutflowStep::Effusion))},
         {"the model with the fitted temperature law", scale_of(of(fitted))},
     };
@@ -214,7 +214,7 @@ void print_outflow(const Checked& c) {
     std::printf("\n5. Outflow through the hole, assumption by assumption (measured = c x model; "
                 "deviance per degree of freedom, about 1 when the shape is right)\n");
     for (const OutflowRow& row : c.outflow)
-        std::printf("   %-44s c = %-8.3g deviance %-8.3g (%d bins)\n", row.name.c_str(),
+        std::printf("   %-46s c = %-8.3g deviance %-8.3g (%d bins)\n", row.name.c_str(),
                     row.scale.common, row.scale.deviance_per_dof, row.scale.bins);
     const flux::TemperatureLaw& law = c.fitted_law;
     std::printf("   the fitted law as flux-model keys: --set model.small_temperature_scale=%.4g "

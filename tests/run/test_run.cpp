@@ -269,7 +269,8 @@ TEST_CASE("a run's height profiles hold its populations and its kinetic energy",
                 kinetic +=
                     0.5 * m * (sums.sum[kMomentVx2] + sums.sum[kMomentVy2] + sums.sum[kMomentVz2]);
             }
-        CHECK(kinetic == Approx(energies[k].kinetic).epsilon(1e-12));
+        // The sums are stored as float32: 7 digits.
+        CHECK(kinetic == Approx(energies[k].kinetic).epsilon(1e-6));
     }
 }
 

@@ -32,9 +32,9 @@ ProfileSampler::ProfileSampler(const Simulator& sim, Schedule schedule, double b
       bin_count_(profile_bin_count(writer.header().scene)), writer_(writer) {}
 
 void ProfileSampler::capture(const Trajectory& trajectory, RunLog&) {
-    ProfileSample sample;
+    ProfileSample& sample = sample_;
     sample.time = trajectory.time();
-    sample.bins.resize(2 * 2 * bin_count_);
+    sample.bins.assign(2 * 2 * bin_count_, MomentSums{});
     const double divider = sim_.system().container.divider_x();
     for (int i = 0; i < sim_.particle_count(); ++i) {
         const std::array<double, 3> x = sim_.position_of(i);

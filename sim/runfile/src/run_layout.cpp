@@ -240,12 +240,14 @@ Series::Spec Series::crossings_spec() {
 }
 
 Series::Spec Series::profiles_spec(hsize_t bins) {
-    // About 64 KiB of moments a chunk; the empty bins high up compress to nearly nothing.
-    const hsize_t row_doubles = 2 * 2 * bins * kProfileMoments;
-    const h5::RowStorage moments{std::max<hsize_t>(1, 8192 / row_doubles), 4};
+    // float32 (a sum's 7 digits are far below its noise) in chunks of about 64 KiB,
+    // compressed at deflate's fastest level: the empty bins high up cost nearly nothing,
+    // and the run hardly waits for zlib.
+    const hsize_t row_floats = 2 * 2 * bins * kProfileMoments;
+    const h5::RowStorage moments{std::max<hsize_t>(1, 16384 / row_floats), 1};
     return {"profiles",
             {{"time", H5T_NATIVE_DOUBLE, {}, h5::RowStorage{1024, 0}},
-             {"moments", H5T_NATIVE_DOUBLE, {2, 2, bins, kProfileMoments}, moments}}};
+             {"moments", H5T_NATIVE_FLOAT, {2, 2, bins, kProfileMoments}, moments}}};
 }
 
 Series Series::create(const h5::Group& root, const Spec& spec) {

@@ -78,6 +78,7 @@ struct RunWriter::Impl {
     double last_checkpoint = -1;
     bool broken = false;
     std::vector<HoleCrossing> pending_crossings;
+    std::vector<float> profile_row;
 };
 
 void RunWriter::Impl::check_room(double until, const std::string& consequence) const {
@@ -378,9 +379,14 @@ void RunWriter::append_profile(const ProfileSample& profile) {
         throw RunError(impl_->partial_file + ": /profiles/moments: a sample of " +
                        std::to_string(profile.bins.size()) + " bins for a run of " +
                        std::to_string(expected));
+    // As the file stores them: HDF5 converting each row itself costs a fresh buffer a row.
+    std::vector<float>& row = impl_->profile_row;
+    row.clear();
+    for (const MomentSums& bin : profile.bins)
+        row.insert(row.end(), bin.sum.begin(), bin.sum.end());
     impl_->guarded([&] {
         profiles->column(runfile::kProfileTimeColumn).append(&profile.time, 1);
-        profiles->column(runfile::kProfileMomentsColumn).append(profile.bins.front().sum.data(), 1);
+        profiles->column(runfile::kProfileMomentsColumn).append(row.data(), 1);
     });
 }
 

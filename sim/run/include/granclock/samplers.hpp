@@ -80,6 +80,7 @@ class ProfileSampler final : public Sampler {
     double bin_height_;
     std::size_t bin_count_;
     RunWriter& writer_;
+    ProfileSample sample_; // reused: a fresh 100 KiB block per sample costs page faults
 };
 
 // The full state, at the first boundary of the rebase grid at or after each multiple of
