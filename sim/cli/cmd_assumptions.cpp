@@ -196,15 +196,17 @@ void print_maxwellian(const GasCheck& g) {
 void print_temperature_law(const GasCheck& g) {
     std::printf("\n4. Temperature law k_B T = v_b^2 mu / [16 pi (1 - e^2)^2], by the compartment's "
                 "state\n");
-    std::printf("   %5s %4s %8s %9s %17s %9s %17s %17s %8s\n", "N_1", "N_2", "samples", "T model",
-                "T mixture", "mix/model", "T_small", "T_large", "T_s/T_l");
+    std::printf("   %5s %4s %8s %9s %17s %9s %17s %17s %8s %17s %17s\n", "N_1", "N_2", "samples",
+                "T model", "T mixture", "mix/model", "T_small", "T_large", "T_s/T_l",
+                "T_small band", "T_large band");
     for (const StateTemperature& s : g.states)
-        std::printf("   %5d %4d %8.0f %9.3g %17s %9.3g %17s %17s %8.3g\n", s.low[0], s.low[1],
-                    s.samples, s.model, show(s.mixture).c_str(), s.mixture.value / s.model,
-                    show(s.whole[kSmall]).c_str(), show(s.whole[kLarge]).c_str(),
-                    s.whole[kSmall].value / s.whole[kLarge].value);
+        std::printf("   %5d %4d %8.0f %9.3g %17s %9.3g %17s %17s %8.3g %17s %17s\n", s.low[0],
+                    s.low[1], s.samples, s.model, show(s.mixture).c_str(),
+                    s.mixture.value / s.model, show(s.whole[kSmall]).c_str(),
+                    show(s.whole[kLarge]).c_str(), s.whole[kSmall].value / s.whole[kLarge].value,
+                    show(s.hole[kSmall]).c_str(), show(s.hole[kLarge]).c_str());
     std::printf("   (N_1, N_2: the state bin's lower edges; T_small, T_large: each species over "
-                "the whole compartment)\n");
+                "the whole compartment; band: in the hole's band)\n");
     for (std::size_t i = 0; i < 2; ++i)
         std::printf("   fit over %d states: T_%s = %.4g T_model^%.4g\n", g.fits[i].bins,
                     species_name(i), g.fits[i].scale, g.fits[i].exponent);
@@ -238,8 +240,13 @@ void print_text(const AssumptionArgs& a, const Checked& c) {
 
 // ---- JSON -----------------------------------------------------------------------------
 
+// NaN (an empty bin's temperature) as null, which JSON has.
+json number_or_null(double x) {
+    return std::isfinite(x) ? json(x) : json(nullptr);
+}
+
 json to_json(const Estimate& e) {
-    return {{"value", std::isfinite(e.value) ? json(e.value) : json(nullptr)}, {"error", e.error}};
+    return {{"value", number_or_null(e.value)}, {"error", e.error}};
 }
 
 json to_json(const SpeciesGas& s) {
@@ -264,14 +271,24 @@ json to_json(const Barometric& b) {
             {"barometric_hole_share", to_json(b.barometric_hole_share)}};
 }
 
+json to_json(const HeightProfile& p) {
+    json t = json::array();
+    for (const auto& axes : p.temperature)
+        t.push_back({number_or_null(axes[0]), number_or_null(axes[1]), number_or_null(axes[2])});
+    return {{"height", p.height}, {"density", p.density}, {"temperature_xyz", t}};
+}
+
 json compartments(const Checked& c) {
+    const System& system = c.header->scene.system;
     json sides = json::array();
     for (std::size_t side = 0; side < 2; ++side) {
         json species = json::object();
         for (std::size_t i = 0; i < 2; ++i)
-            species[species_name(i)] = {{"whole", to_json(c.check.gas_whole[side][i])},
-                                        {"hole", to_json(c.check.gas_hole[side][i])},
-                                        {"barometric", to_json(c.check.barometric[side][i])}};
+            species[species_name(i)] = {
+                {"whole", to_json(c.check.gas_whole[side][i])},
+                {"hole", to_json(c.check.gas_hole[side][i])},
+                {"barometric", to_json(c.check.barometric[side][i])},
+                {"by_height", to_json(height_profile(c.pools, system, side, i))}};
         sides.push_back({{"side", side_name(side)},
                          {"equipartition_whole", to_json(c.check.equipartition_whole[side])},
                          {"equipartition_hole", to_json(c.check.equipartition_hole[side])},
