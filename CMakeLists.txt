@@ -17,6 +17,9 @@ option(GRANCLOCK_BENCH "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GranclockWarnings)
+# cmake --install: bin/granclock, share/doc/granclock (README, CITATION.cff, docs/) and
+# share/granclock/scenes, where packagers and users look for them.
+include(GNUInstallDirs)
 
 # A trajectory must not depend on the target CPU: with -march=native (or any x86-64-v3)
 # the compiler would fuse a * b + c into one FMA, rounded once instead of twice, and the
@@ -34,6 +37,10 @@ if(GRANCLOCK_WITH_RENDER)
   add_subdirectory(render)
 endif()
 add_subdirectory(sim/cli)
+install(FILES README.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granclock/scenes
+        FILES_MATCHING PATTERN "*.toml")
 
 if(GRANCLOCK_TESTS)
   enable_testing()

@@ -45,6 +45,17 @@ if(GRANCLOCK_WITH_RENDER)
   set_tests_properties(bad_inputs_corpus PROPERTIES LABELS corpus TIMEOUT 1800)
 endif()
 
+# cmake --install into a scratch prefix, and the installed program run there
+# (install/check_install.cmake); CITATION.cff's version against project(VERSION).
+add_test(NAME install_and_run
+         COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${PROJECT_BINARY_DIR}
+                 -D VERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+set_tests_properties(install_and_run PROPERTIES LABELS install TIMEOUT 300)
+add_test(NAME citation_version
+         COMMAND ${CMAKE_COMMAND} -D CITATION=${PROJECT_SOURCE_DIR}/CITATION.cff
+                 -D VERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_citation.cmake)
+set_tests_properties(citation_version PROPERTIES LABELS install)
+
 # The blocks of README.md and docs/*.md marked runnable, run with the built program
 # (tests/docs/run_doc_blocks.py; the marker is in docs/architecture.md). They draw and
 # film, so they need the renderer.

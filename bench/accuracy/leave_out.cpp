@@ -51,7 +51,8 @@ PreparedRun prepare(const std::string& scene_path, std::vector<std::string> sets
     SceneReader reader = SceneReader::from_file(scene_path, sets);
     RunHeader header;
     header.scene = read_scene(reader);
-    auto media = picture_samplers(reader, header.scene, PictureRequest{"", "", true, !pictures});
+    auto media =
+        picture_samplers(reader, header.scene, PictureRequest{"", "", true, !pictures, {}});
     reader.finish();
     header.program_version = "accuracy bench";
     header.scene_source = reader.source();

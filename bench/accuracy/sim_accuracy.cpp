@@ -3,6 +3,7 @@
 //   build/bench/accuracy/sim_accuracy SCENE [--seeds 8] [--durations D,...]
 //       [--only convergence|numerics|leave-out] [--out out/accuracy] [--figures media]
 // Writes OUT/simulator-tables.md and the figures; prints progress and the headline.
+#include "bench_args.hpp"
 #include "convergence.hpp"
 #include "leave_out.hpp"
 #include "numerics.hpp"
@@ -165,7 +166,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"convergence", "numerics", "leave-out"}));
     app.add_option("--out", o.out, "folder of the tables and run files");
     app.add_option("--figures", o.figures, "folder of the figures");
-    CLI11_PARSE(app, argc, argv);
+    if (const auto exit_code = granclock::bench::parse_arguments(app, argc, argv))
+        return *exit_code;
     try {
         if (!std::is_sorted(o.durations.begin(), o.durations.end()))
             throw InputError("--durations: give them in increasing order");

@@ -197,12 +197,12 @@ bool known_part(const char* name) {
                        [name](const char* part) { return std::strcmp(part, name) == 0; });
 }
 
-void print_usage() {
-    std::fprintf(stderr, "usage: engine_bench [--quick] [--part NAME] [--set KEY=VALUE]...\n"
-                         "parts:");
+void print_usage(std::FILE* to) {
+    std::fprintf(to, "usage: engine_bench [--quick] [--part NAME] [--set KEY=VALUE]...\n"
+                     "parts:");
     for (const char* part : kParts)
-        std::fprintf(stderr, " %s", part);
-    std::fprintf(stderr, "\n");
+        std::fprintf(to, " %s", part);
+    std::fprintf(to, "\n");
 }
 
 bool wanted(const char* only, const char* part) {
@@ -248,6 +248,10 @@ int main(int argc, char** argv) {
     bool quick = false;
     const char* only = nullptr;
     for (int a = 1; a < argc; ++a) {
+        if (std::strcmp(argv[a], "--help") == 0 || std::strcmp(argv[a], "-h") == 0) {
+            print_usage(stdout);
+            return 0;
+        }
         if (std::strcmp(argv[a], "--quick") == 0)
             quick = true;
         else if (std::strcmp(argv[a], "--part") == 0 && a + 1 < argc && known_part(argv[a + 1]))
@@ -255,7 +259,9 @@ int main(int argc, char** argv) {
         else if (std::strcmp(argv[a], "--set") == 0 && a + 1 < argc)
             common_sets.emplace_back(argv[++a]);
         else {
-            print_usage();
+            std::fprintf(stderr, "engine_bench: error: unknown or incomplete argument '%s'\n",
+                         argv[a]);
+            print_usage(stderr);
             return 2;
         }
     }

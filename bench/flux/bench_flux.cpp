@@ -2,6 +2,8 @@
 // over a range of tolerances, error = max |n - n_ref| over the samples against a tight
 // reference. Prints "name: value" lines and writes the table as CSV (argument 1, default
 // flux_bench.csv).
+#include "bench_args.hpp"
+
 #include "granclock/flux.hpp"
 
 #include <algorithm>
@@ -63,7 +65,11 @@ double stiffness(const FluxModel& model) {
 } // namespace
 
 int main(int argc, char** argv) {
-    const std::string csv_path = argc > 1 ? argv[1] : "flux_bench.csv";
+    std::string csv_path = "flux_bench.csv";
+    CLI::App app{"The flux model's integrators: error against run time per method", "bench_flux"};
+    app.add_option("csv", csv_path, "CSV table to write")->capture_default_str();
+    if (const auto exit_code = granclock::bench::parse_arguments(app, argc, argv))
+        return *exit_code;
     const BenchScene scenes[] = {
         {"osc_D144", System{}, 144, {0.6, 0.5}},
         {"asc_D192", System{}, 192, {0.6, 0.5}},

@@ -9,6 +9,7 @@
 // averaged 2x2 (64 samples per pixel): PSNR, mean channel difference (everywhere and on
 // the outlines), largest difference, and the median draw time of 5. The markdown table
 // goes to TABLE, the mean differences against the draw time to FIGURE (docs/accuracy.md).
+#include "bench_args.hpp"
 #include "bench_timing.hpp"
 #include "povray_scene.hpp"
 
@@ -244,17 +245,21 @@ int anti_aliasing_accuracy(const std::string& table_path, const std::string& fig
 } // namespace
 
 int main(int argc, char** argv) {
-    const char* still_path = nullptr;
-    const char* pov_path = nullptr;
-    const char* accuracy_table = nullptr;
-    const char* accuracy_figure = "anti-aliasing.png";
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (std::strcmp(argv[i], "--still") == 0) still_path = argv[i + 1];
-        if (std::strcmp(argv[i], "--pov") == 0) pov_path = argv[i + 1];
-        if (std::strcmp(argv[i], "--accuracy") == 0) accuracy_table = argv[i + 1];
-        if (std::strcmp(argv[i], "--figure") == 0) accuracy_figure = argv[i + 1];
-    }
-    if (accuracy_table) return anti_aliasing_accuracy(accuracy_table, accuracy_figure);
+    std::string still, pov, accuracy_table, accuracy_figure = "anti-aliasing.png";
+    CLI::App app{"Renderer speed: frames per second and the time of a 4K still", "render_bench"};
+    app.add_option("--still", still, "also write the 4K still to this PNG");
+    app.add_option("--pov", pov, "also write the same frame as a POV-Ray scene");
+    CLI::Option* accuracy =
+        app.add_option("--accuracy", accuracy_table,
+                       "instead: anti-aliasing error against draw time, into this table");
+    app.add_option("--figure", accuracy_figure, "with --accuracy: the figure to write")
+        ->capture_default_str()
+        ->needs(accuracy);
+    if (const auto exit_code = granclock::bench::parse_arguments(app, argc, argv))
+        return *exit_code;
+    if (!accuracy_table.empty()) return anti_aliasing_accuracy(accuracy_table, accuracy_figure);
+    const char* still_path = still.empty() ? nullptr : still.c_str();
+    const char* pov_path = pov.empty() ? nullptr : pov.c_str();
     const auto cold = std::chrono::steady_clock::now();
     render::Renderer renderer;
     const Frame fig1 = gas(400, 42);

@@ -15,6 +15,7 @@
 // encoding. The live movie of `granclock run --movie` is then timed end to end with the
 // program's own MovieRecorder fed by a Simulator; a synthetic 3D view (moving
 // rectangles) isolates the plotting and encoding part and drives the PNG + ffmpeg route.
+#include "bench_args.hpp"
 #include "bench_timing.hpp"
 #include "frame_ssim.hpp"
 
@@ -416,9 +417,19 @@ int encoder_quality(const std::string& table_path, const std::string& figure_pat
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc > 3 && std::strcmp(argv[1], "--quality") == 0)
-        return encoder_quality(argv[2], argv[3], argc > 4 ? std::max(10, std::atoi(argv[4])) : 40);
-    const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 90;
+    int frames = 0; // 0: 90, or 40 for --quality
+    std::vector<std::string> quality;
+    CLI::App app{"Movie speed: the CPU time of each stage and the live movie's frames per "
+                 "second; --quality: PSNR and bit rate of each codec, preset and CRF",
+                 "bench_movie"};
+    app.add_option("frames", frames, "frames to film (at least 10)")->check(CLI::Range(10, 100000));
+    app.add_option("--quality", quality, "re-encode at each setting: write TABLE and FIGURE")
+        ->expected(2)
+        ->type_name("TABLE FIGURE");
+    if (const auto exit_code = granclock::bench::parse_arguments(app, argc, argv))
+        return *exit_code;
+    if (!quality.empty()) return encoder_quality(quality[0], quality[1], frames ? frames : 40);
+    if (frames == 0) frames = 90;
     Setup s;
     s.encoder.preset = "veryfast";
     s.layout.duration = kDuration;

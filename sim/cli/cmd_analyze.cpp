@@ -3,9 +3,12 @@
 #include "commands.hpp"
 #include "flux_report.hpp"
 #include "option_checks.hpp"
+#include "text_format.hpp"
 
 #include "granclock/runfile.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -26,6 +29,23 @@ std::string mean_text(const char* name, const SpeciesSummary& sp) {
     return text;
 }
 
+// "10 batches of 1 514 time units": what a mean's error was made from.
+std::string batches_text(const SpeciesSummary& sp) {
+    return count_of(sp.batches, "batch", "batches") + " of " +
+           grouped(std::llround(sp.batch_time)) + " time units";
+}
+
+// How the means' errors were made, in words; once when the species share the batches
+// (the period sets them).
+std::string errors_text(const SpeciesSummary& small, const SpeciesSummary& large) {
+    const bool shared = small.batches == large.batches && small.batch_time == large.batch_time;
+    const std::string batches =
+        shared ? batches_text(small)
+               : batches_text(small) + " for n_1l and " + batches_text(large) + " for n_2l";
+    if (std::min(small.batches, large.batches) < 2) return " (the window holds " + batches + ")";
+    return " (errors from " + batches + ")";
+}
+
 } // namespace
 
 std::string describe(const PopulationSummary& s) {
@@ -33,15 +53,11 @@ std::string describe(const PopulationSummary& s) {
     char line[320];
     std::snprintf(line, sizeof line, "state %s over t in [%.0f, %.0f]: ", s.state.c_str(), s.from,
                   s.to);
-    std::string text = line + mean_text("n_1l", small) + ", " + mean_text("n_2l", large);
-    // Both species' series share the batches when the period sets them.
-    std::snprintf(line, sizeof line, " (batch means: batches of %.0f, %d and %.0f, %d)",
-                  small.batch_time, small.batches, large.batch_time, large.batches);
-    text += line;
+    std::string text = line + mean_text("n_1l", small) + ", " + mean_text("n_2l", large) +
+                       errors_text(small, large);
     if (s.period > 0) {
-        std::snprintf(line, sizeof line, "; period %.0f +- %.0f over %d oscillations", s.period,
-                      s.period_error, s.oscillations);
-        text += line;
+        std::snprintf(line, sizeof line, "; period %.0f +- %.0f over ", s.period, s.period_error);
+        text += line + count_of(s.oscillations, "oscillation");
     }
     if (!s.reason.empty()) text += "; " + s.reason;
     return text;

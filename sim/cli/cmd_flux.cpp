@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "flux_report.hpp"
 #include "option_checks.hpp"
+#include "text_format.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
@@ -80,9 +81,9 @@ void print_text(const FluxArgs& a, const Measured& m) {
                     b.measured_rate(0), b.model_rate(0), b.measured_rate(1), b.model_rate(1));
     }
     std::printf("measured = c x model: c = %.4g (small alone %.4g, large alone %.4g); deviance "
-                "per degree of freedom %.3g over %d bins: %s\n",
+                "per degree of freedom %.3g over %s: %s\n",
                 m.scale.common, m.scale.species[0], m.scale.species[1], m.scale.deviance_per_dof,
-                m.scale.bins, verdict(m.scale).c_str());
+                count_of(m.scale.bins, "bin").c_str(), verdict(m.scale).c_str());
 }
 
 nlohmann::json report(const FluxArgs& a, const Measured& m) {

@@ -7,6 +7,7 @@
 #include "file_names.hpp"
 #include "model_scene.hpp"
 #include "option_checks.hpp"
+#include "text_format.hpp"
 
 #include "granclock/flux_io.hpp"
 #include "granclock/input_file.hpp"
@@ -61,7 +62,7 @@ std::string describe(const flux::FixedPoint& fp) {
 }
 
 void print_fixed_points(const std::vector<flux::FixedPoint>& fps) {
-    std::printf("fixed points: %zu\n", fps.size());
+    std::printf("%s\n", count_of(static_cast<long long>(fps.size()), "fixed point").c_str());
     for (const auto& fp : fps)
         std::printf("%s\n", describe(fp).c_str());
 }
@@ -170,8 +171,11 @@ int scan_command(const ModelArgs& a) {
         int stable = 0;
         for (const auto& fp : p.fixed_points)
             stable += flux::is_stable(fp.stability);
-        std::printf("%s = %-10.6g D = %-10.6g %s  fixed points %zu (%d stable)", name, p.value, p.D,
-                    flux::to_string(p.attractor.state).c_str(), p.fixed_points.size(), stable);
+        std::printf("%s = %-10.6g ", name, p.value);
+        if (spec.variable != flux::ScanVariable::D) std::printf("D = %-10.6g ", p.D);
+        std::printf("%s  %s (%d stable)", flux::to_string(p.attractor.state).c_str(),
+                    count_of(static_cast<long long>(p.fixed_points.size()), "fixed point").c_str(),
+                    stable);
         if (p.attractor.state == flux::Regime::OSC)
             std::printf("  limit cycle, period %.6g", p.attractor.period);
         std::printf("\n");

@@ -6,6 +6,7 @@
 #include "option_checks.hpp"
 #include "phase_figure.hpp"
 #include "size_option.hpp"
+#include "text_format.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux_io.hpp"
@@ -202,7 +203,9 @@ int plot_model(const PlotArgs& a) {
             flow_plot_of(flux::flow_diagram(model, settings), settings.nullcline_samples);
         diagram.title = a.title.value_or(title);
         save_flow_plot(a.flow, diagram, size_or(a, {252, 252}));
-        std::printf("wrote %s (%zu fixed points)\n", a.flow.c_str(), diagram.fixed_points.size());
+        std::printf(
+            "wrote %s (%s)\n", a.flow.c_str(),
+            count_of(static_cast<long long>(diagram.fixed_points.size()), "fixed point").c_str());
     }
     if (!a.counts.empty() || !a.orbit.empty()) {
         const auto run =

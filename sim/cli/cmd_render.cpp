@@ -2,8 +2,10 @@
 // the movie of a stored run with the layout of live movies.
 #include "commands.hpp"
 #include "file_names.hpp"
+#include "movie_plan.hpp"
 #include "option_checks.hpp"
 #include "size_option.hpp"
+#include "text_format.hpp"
 
 #include "granclock/capture.hpp"
 #include "granclock/errors.hpp"
@@ -48,6 +50,7 @@ struct RenderArgs : DrawArgs {
     // --movie and the flags that override the run's [movie] keys
     MovieOverrides movie;
     bool orbit = false;
+    bool yes = false; // --yes: a long movie without asking
 };
 
 struct CheckArgs : DrawArgs {
@@ -230,8 +233,26 @@ void show_progress(std::size_t done, std::size_t total) {
     if (done == total) std::fprintf(stderr, "\n");
 }
 
-// The stored run walked by the run loop: its count samples into the log, a movie frame
-// at every stored frame.
+// The stored frames a movie films: all of them, or those nearest --from and --to and
+// the ones between.
+struct FrameRange {
+    std::size_t first = 0, last = 0;
+    std::size_t count() const { return last - first + 1; }
+};
+
+FrameRange movie_frames(const StoredTrajectory& frames, const RenderArgs& args) {
+    const std::vector<double>& times = frames.frame_times();
+    FrameRange range{0, times.size() - 1};
+    if (args.has_from) range.first = frame_near(frames, times, args.from, "--from ");
+    if (args.has_to) range.last = frame_near(frames, times, args.to, "--to ");
+    if (args.has_from && args.has_to && !(args.to > args.from))
+        throw InputError("--to must be later than --from");
+    return range;
+}
+
+// The stored run walked by the run loop from the first frame of the range to its last:
+// its count samples into the log (those before the range too, for the plot), a movie
+// frame at every stored frame.
 int movie_command(const RenderArgs& args) {
     if (!args.still.empty() || args.strip != 0 || !args.times.empty() || !args.out.empty())
         throw InputError("render: --movie writes its own file; give no --still, --strip or --out");
@@ -239,13 +260,18 @@ int movie_command(const RenderArgs& args) {
     RunFrames stored(args.run_file);
     const RunReader& run = stored.run();
     const MovieSettings settings = movie_settings_for(run, args);
-    const std::size_t total = stored.frames().frame_times().size();
+    const FrameRange range = movie_frames(stored.frames(), args);
+    const std::size_t total = range.count();
+    announce_movie(
+        {settings.file, total, settings.encoder.width, settings.encoder.height, "--from and --to"},
+        args.yes);
     StoredCountSampler counts(run.counts());
     MovieSampler movie(settings, options_for(run, args), run.header().scene);
     Sampler* const samplers[] = {&counts, &movie};
     RunLog log;
     LoopOptions options;
-    options.end = stored.frames().frame_times().back();
+    stored.frames().go_to_frame(range.first);
+    options.end = stored.frames().frame_times()[range.last];
     options.stop_requested = interrupted;
     options.on_step = [&](const Trajectory&) { show_progress(movie.frames(), total); };
     const InterruptGuard interrupt_guard;
@@ -253,11 +279,12 @@ int movie_command(const RenderArgs& args) {
     const std::size_t frames = movie.frames();
     const std::string path = movie.finish().front();
     if (end == LoopEnd::Stopped) {
-        std::fprintf(stderr, "\ngranclock: interrupted; %s holds the first %zu frames\n",
-                     path.c_str(), frames);
+        std::fprintf(stderr, "\ngranclock: interrupted; %s holds the first %s\n", path.c_str(),
+                     count_of(static_cast<long long>(frames), "frame").c_str());
         return 1;
     }
-    std::printf("wrote %s (%zu frames, %g fps)\n", path.c_str(), frames, settings.encoder.fps);
+    std::printf("wrote %s (%s, %g fps)\n", path.c_str(),
+                count_of(static_cast<long long>(frames), "frame").c_str(), settings.encoder.fps);
     return 0;
 }
 
@@ -343,10 +370,15 @@ void register_render(CLI::App& app, Command& chosen) {
         ->add_option("--strip", render_args->strip,
                      "N snapshots across one oscillation period, labelled (b1)..(bN)")
         ->check(CLI::Range(1, 26));
-    render->add_option("--from", render_args->from, "strip: first time (with --to)")
+    render
+        ->add_option("--from", render_args->from,
+                     "strip: first time (with --to); movie: from the frame nearest this time")
         ->check(finite_number())
         ->each([render_args](const std::string&) { render_args->has_from = true; });
-    render->add_option("--to", render_args->to, "strip: the span of the N panels ends here")
+    render
+        ->add_option(
+            "--to", render_args->to,
+            "strip: the span of the N panels ends here; movie: up to the frame nearest this time")
         ->check(finite_number())
         ->each([render_args](const std::string&) { render_args->has_to = true; });
     render
@@ -367,6 +399,9 @@ void register_render(CLI::App& app, Command& chosen) {
     render->add_option("--plot-window", movie.plot_window,
                        "movie: time span of the count plot (0: the whole run)");
     render->add_flag("--orbit", render_args->orbit, "movie: add the n_1r-n_2r orbit panel");
+    render->add_flag("--yes", render_args->yes,
+                     "movie: make one estimated over 10 minutes without refusing it on a "
+                     "terminal");
     render->callback([&chosen, render_args] {
         chosen = [render_args] { return render_command(*render_args); };
     });

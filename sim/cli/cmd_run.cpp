@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "run_media.hpp"
+#include "text_format.hpp"
 
 #include "granclock/atomic_file.hpp"
 #include "granclock/input_file.hpp"
@@ -11,11 +12,14 @@
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 namespace granclock::cli {
 namespace {
@@ -30,40 +34,69 @@ struct RunFlags {
     bool quiet = false;
 };
 
+// The terminal's width in columns: the terminal's own (it follows a resize), else
+// COLUMNS, else 80.
+std::size_t terminal_columns() {
+    winsize size{};
+    if (ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
+    const char* columns = std::getenv("COLUMNS");
+    const long from_env = columns ? std::strtol(columns, nullptr, 10) : 0;
+    return from_env > 0 ? static_cast<std::size_t>(from_env) : 80;
+}
+
 // One line on a terminal, rewritten in place about twice a second; silent otherwise.
 class Progress {
   public:
     Progress(const Simulator& sim, double duration, bool quiet)
         : on_(!quiet && isatty(STDERR_FILENO)), start_(sim.time()), duration_(duration),
-          events_at_start_(sim.stats().total()) {}
+          collisions_at_start_(sim.stats().collisions()) {}
 
     // Shows the latest count sample, if any.
     void update(const Simulator& sim, const RunLog& log) {
         if (!on_) return;
         const auto now = std::chrono::steady_clock::now();
         if (now - last_ < std::chrono::milliseconds(500)) return;
-        const double wall = std::chrono::duration<double>(now - begin_).count();
-        const double rate = static_cast<double>(sim.stats().total() - events_at_start_) / wall;
-        const double done = (sim.time() - start_) / (duration_ - start_);
-        const double left = done > 0 ? wall * (1 - done) / done : 0;
-        std::fprintf(stderr, "\rt = %.0f / %.0f  %.2f M events/s  %.0f s left", sim.time(),
-                     duration_, rate / 1e6, left);
-        if (!log.counts.empty()) {
-            const Counts& c = log.counts.back();
-            std::fprintf(stderr, "  small %d|%d  large %d|%d ", c.left[kSmall], c.right[kSmall],
-                         c.left[kLarge], c.right[kLarge]);
-        }
+        show(line(sim, log, std::chrono::duration<double>(now - begin_).count()));
         last_ = now;
     }
     void done() {
-        if (on_) std::fprintf(stderr, "\n");
+        if (shown_) std::fprintf(stderr, "\n");
     }
 
   private:
+    std::string line(const Simulator& sim, const RunLog& log, double wall) const {
+        const double rate =
+            static_cast<double>(sim.stats().collisions() - collisions_at_start_) / wall;
+        const double done = (sim.time() - start_) / (duration_ - start_);
+        const double left = done > 0 ? wall * (1 - done) / done : 0;
+        char text[160];
+        std::snprintf(text, sizeof text, "t = %.0f / %.0f  %s  %.0f s left", sim.time(), duration_,
+                      per_second(rate, "collisions").c_str(), left);
+        std::string shown = text;
+        if (!log.counts.empty()) {
+            const Counts& c = log.counts.back();
+            std::snprintf(text, sizeof text, "  small %d|%d  large %d|%d", c.left[kSmall],
+                          c.right[kSmall], c.left[kLarge], c.right[kLarge]);
+            shown += text;
+        }
+        return shown;
+    }
+
+    // Cut to one column less than the terminal's, so that it never wraps onto a second
+    // line that "\r" cannot reach; "\x1b[K" clears what a longer line left behind.
+    void show(std::string text) {
+        shown_ = true;
+        text.resize(std::min(text.size(), terminal_columns() - 1));
+        std::fprintf(stderr, "\r%s\x1b[K", text.c_str());
+        std::fflush(stderr);
+    }
+
     bool on_;
+    bool shown_ = false; // a line to end with a newline
     double start_, duration_;
-    std::uint64_t events_at_start_;
-    std::chrono::steady_clock::time_point begin_ = std::chrono::steady_clock::now(), last_{};
+    std::uint64_t collisions_at_start_;
+    // The first line after half a second, when the rate means something.
+    std::chrono::steady_clock::time_point begin_ = std::chrono::steady_clock::now(), last_ = begin_;
 };
 
 // The run file of a new run: --out, else output.file, else out/<name>.h5.
@@ -105,7 +138,7 @@ Run prepare_new(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>& me
     RunHeader header;
     header.scene = read_scene(reader);
     header.scene.name = run_name(header.scene.name, flags.sets);
-    media = make_run_media(reader, header.scene, flags.media);
+    media = make_run_media(reader, header.scene, flags.media, 0);
     reader.finish();
     header.program_version = GRANCLOCK_VERSION;
     header.scene_source = reader.source();
@@ -127,7 +160,7 @@ Run prepare_resume(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>&
     Run run = flags.until > 0 ? Run::extend(path, flags.until) : Run::resume(path);
     // The run's own scene for its drawing tables; the simulator's came with the header.
     SceneReader reader(run.header().scene_text, flags.resume);
-    media = make_run_media(reader, run.header().scene, flags.media);
+    media = make_run_media(reader, run.header().scene, flags.media, run.simulator().time());
     return run;
 }
 
@@ -143,10 +176,12 @@ std::string resume_hint(const Run& run, const RunOutcome& outcome) {
 }
 
 void report_finished(const Run& run, const RunOutcome& outcome) {
-    std::printf("granclock: ran %s to t = %.1f in %.1f s (%.2f M collisions/s); wrote %s\n",
-                run.header().scene.name.c_str(), outcome.time, outcome.wall_seconds,
-                static_cast<double>(outcome.collisions) / outcome.wall_seconds / 1e6,
-                run.path().c_str());
+    std::printf(
+        "granclock: ran %s to t = %.1f in %.1f s (%s); wrote %s\n", run.header().scene.name.c_str(),
+        outcome.time, outcome.wall_seconds,
+        per_second(static_cast<double>(outcome.collisions) / outcome.wall_seconds, "collisions")
+            .c_str(),
+        run.path().c_str());
     for (const auto& file : outcome.files)
         std::printf("granclock: wrote %s\n", file.c_str());
     const Counts& c = outcome.counts;
@@ -214,6 +249,8 @@ void register_run(CLI::App& app, Command& chosen) {
     run->add_flag("--no-movie", flags->media.no_movie, "no movie, even if the scene has [movie]");
     run->add_flag("--no-stills", flags->media.no_stills,
                   "no stills, even if the scene has [stills]");
+    run->add_flag("--yes", flags->media.yes,
+                  "make a movie estimated over 10 minutes without refusing it on a terminal");
     run->add_flag("--quiet", flags->quiet, "no progress line");
     run->callback([&chosen, flags] { chosen = [flags] { return run_with(*flags); }; });
 }

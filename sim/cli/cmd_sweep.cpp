@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "sweep_commands.hpp"
+#include "text_format.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/interrupt.hpp"
@@ -71,8 +72,9 @@ int continue_undetermined(const Sweep& sweep, double cap, int jobs, bool quiet) 
             longest = std::max(longest, c.duration);
         }
         if (tasks.empty()) break;
-        std::printf("granclock: step %d: %zu undetermined runs go on, to at most %.0f time units\n",
-                    step, tasks.size(), longest);
+        std::printf("granclock: step %d: %s go on, to at most %.0f time units\n", step,
+                    count_of(static_cast<long long>(tasks.size()), "undetermined run").c_str(),
+                    longest);
         std::fflush(stdout);
         const WorkersEnd end = run_workers(sweep, tasks, jobs, quiet);
         failed += end.failed;
@@ -102,7 +104,7 @@ int sweep_with(const SweepFlags& flags) {
         int count = 0;
         for (const auto& point : sweep.points)
             count += reanalyse_point(sweep, point) ? 1 : 0;
-        std::printf("granclock: analysed %d finished points again\n", count);
+        std::printf("granclock: analysed %s again\n", count_of(count, "finished point").c_str());
         gather_results(sweep);
         return 0;
     }

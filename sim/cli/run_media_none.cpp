@@ -5,7 +5,7 @@
 namespace granclock::cli {
 
 std::vector<std::unique_ptr<Sampler>> make_run_media(SceneReader& reader, const Scene&,
-                                                     const MediaFlags& flags) {
+                                                     const MediaFlags& flags, double) {
     if (!flags.movie_file.empty() || !flags.codec.empty())
         throw InputError(std::string(flags.codec.empty() ? "--movie" : "--codec") +
                          ": this granclock was built without rendering "

@@ -2,6 +2,7 @@
 // `granclock sweep SWEEP.toml --point K`; --status reads the queue and the points'
 // outcome files, and gathers the table once no task is left.
 #include "sweep_commands.hpp"
+#include "text_format.hpp"
 
 #include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
@@ -122,9 +123,11 @@ int submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options) {
         throw RunError("sbatch " + script_path + " failed: " + trimmed(sbatch.output));
     write_atomically(job_id_path(sweep),
                      [&](const std::string& partial) { std::ofstream(partial) << job << "\n"; });
-    std::printf("granclock: submitted job array %s (%zu tasks); follow it with: granclock sweep "
+    std::printf("granclock: submitted job array %s (%s); follow it with: granclock sweep "
                 "%s --status\n",
-                job.c_str(), points_to_run(sweep).size(), sweep.file.c_str());
+                job.c_str(),
+                count_of(static_cast<long long>(points_to_run(sweep).size()), "task").c_str(),
+                sweep.file.c_str());
     return 0;
 }
 

@@ -4,7 +4,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(nlohmann_json REQUIRED)
 granclock_add_test(cli_tests
   SOURCES test_run.cpp test_media.cpp test_errors.cpp test_faults.cpp test_flux.cpp
-          test_sweep.cpp test_analyze.cpp cli_support.cpp sweep_support.cpp
+          test_sweep.cpp test_analyze.cpp test_movie_plan.cpp test_messages.cpp
+          cli_support.cpp sweep_support.cpp
   LIBS granclock_runfile granclock_video granclock_png nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GRANCLOCK_EXE="$<TARGET_FILE:granclock>")

@@ -2,7 +2,11 @@
 
 #include "scratch_folder.hpp"
 
+#include <pty.h>
+#include <sys/ioctl.h>
 #include <sys/wait.h>
+#include <termios.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 
@@ -40,6 +44,35 @@ Result run_granclock(const std::string& args, const std::string& shell_prefix) {
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     r.out = read_file(out);
     r.err = read_file(err);
+    return r;
+}
+
+Result run_on_terminal(const std::string& args, unsigned short columns) {
+    winsize size{};
+    size.ws_row = 24;
+    size.ws_col = columns;
+    int terminal = -1;
+    const pid_t child = forkpty(&terminal, nullptr, nullptr, &size);
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        termios modes{};
+        tcgetattr(STDOUT_FILENO, &modes);
+        modes.c_oflag &= ~static_cast<tcflag_t>(OPOST); // the program's bytes as written
+        tcsetattr(STDOUT_FILENO, TCSANOW, &modes);
+        unsetenv("COLUMNS");
+        const std::string command = "exec '" + std::string(GRANCLOCK_EXE) + "' " + args;
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    Result r;
+    char buffer[4096];
+    // A pseudo-terminal's reader gets EIO, not end of file, once the program has gone.
+    for (ssize_t got; (got = read(terminal, buffer, sizeof buffer)) > 0;)
+        r.out.append(buffer, static_cast<std::size_t>(got));
+    close(terminal);
+    int status = 0;
+    waitpid(child, &status, 0);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
 }
 

@@ -16,6 +16,11 @@ struct Result {
 // shell commands of `shell_prefix` (e.g. "ulimit -f 100; ").
 Result run_granclock(const std::string& args, const std::string& shell_prefix = "");
 
+// Runs `granclock ARGS` as a user at a terminal `columns` wide does: stdin, stdout and
+// stderr on one pseudo-terminal, whose output comes back in `out` (with "\n" as written:
+// no "\r\n" added). COLUMNS is unset, so that only the terminal's own width counts.
+Result run_on_terminal(const std::string& args, unsigned short columns);
+
 // A folder of this test process, removed at exit.
 std::filesystem::path scratch();
 std::string in_scratch(const std::string& name);

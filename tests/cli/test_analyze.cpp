@@ -84,5 +84,6 @@ TEST_CASE("granclock analyze gives each mean population with its batch-means err
     }
     CHECK(report.contains("period_error"));
     const Result text = run_granclock("analyze '" + long_run() + "'");
-    CHECK_THAT(text.out, Contains("n_1l mean") && Contains(" +- ") && Contains("batch means"));
+    CHECK_THAT(text.out, Contains("n_1l mean") && Contains(" +- ") && Contains("(errors from ") &&
+                             Contains(" batches of ") && Contains(" time units"));
 }

@@ -95,11 +95,27 @@ TEST_CASE("command-line overrides replace scene values and name the flag", "[vid
     MovieOverrides odd;
     odd.height = 1081;
     CHECK_THROWS_WITH(apply_overrides(h264, odd),
-                      Catch::StartsWith("--height") && Catch::Contains("odd"));
+                      Catch::StartsWith("--size") && Catch::Contains("odd"));
     MovieOverrides lossy_crf;
     lossy_crf.crf = 20;
     CHECK_THROWS_WITH(apply_overrides(m, lossy_crf), Catch::StartsWith("--crf"));
     MovieOverrides wrong_container;
+    wrong_container.codec = "ffv1";
     wrong_container.file = "x.mp4";
-    CHECK_THROWS_WITH(apply_overrides(m, wrong_container), Catch::StartsWith("--codec"));
+    CHECK_THROWS_WITH(apply_overrides(h264, wrong_container), Catch::StartsWith("--codec"));
+}
+
+TEST_CASE("a problem with a key the scene set names that key, not a flag never given", "[video]") {
+    // The scene's crf was for its .mp4; the user asked only for a lossless .mkv.
+    MovieSettings crf = read("[movie]\ncrf = 25");
+    MovieOverrides lossless;
+    lossless.file = "x.mkv";
+    CHECK_THROWS_WITH(apply_overrides(crf, lossless),
+                      Catch::StartsWith("test.toml: movie.crf: ffv1 is lossless") &&
+                          Catch::Contains("--set movie.crf=") && !Catch::Contains("--crf"));
+    MovieSettings ffv1 = read("[movie]\ncodec = \"ffv1\"\nfile = \"x.mkv\"");
+    MovieOverrides mp4;
+    mp4.file = "x.mp4";
+    CHECK_THROWS_WITH(apply_overrides(ffv1, mp4),
+                      Catch::StartsWith("test.toml: movie.codec: ffv1 cannot go into a .mp4"));
 }

@@ -77,6 +77,7 @@ std::vector<std::unique_ptr<Sampler>> picture_samplers(SceneReader& reader, cons
     }
     if (request.no_movie) movie.enabled = false;
     std::vector<std::unique_ptr<Sampler>> samplers;
+    if (movie.enabled && request.before_movie) request.before_movie(movie);
     if (movie.enabled)
         samplers.push_back(std::make_unique<MovieSampler>(movie, stills.options, scene));
     if (!stills.times.empty())

@@ -164,6 +164,7 @@ std::optional<SettingsProblem> check_encoder_settings(const EncoderSettings& set
 
 MovieSettings read_movie_settings(SceneReader& r, const std::string& default_file) {
     MovieSettings m;
+    m.source = r.source();
     m.enabled = r.has("movie");
     m.file = r.text("movie.file", default_file);
     EncoderSettings& e = m.encoder;
@@ -183,6 +184,36 @@ MovieSettings read_movie_settings(SceneReader& r, const std::string& default_fil
     return m;
 }
 
+namespace {
+
+// The flag that set the field a problem names, or "" when the scene set it.
+std::string flag_for(const std::string& field, const MovieOverrides& o) {
+    const std::pair<const char*, bool> kFlags[] = {
+        {"file", o.file.has_value()},     {"codec", o.codec.has_value()},
+        {"crf", o.crf.has_value()},       {"preset", o.preset.has_value()},
+        {"fps", o.fps.has_value()},       {"width", o.width.has_value()},
+        {"height", o.height.has_value()}, {"threads", o.threads.has_value()}};
+    for (const auto& [name, given] : kFlags)
+        if (field == name && given)
+            return field == "file"                         ? "--movie"
+                   : field == "width" || field == "height" ? "--size"
+                                                           : "--" + field;
+    return "";
+}
+
+// A problem blames the flag that set the field, or else the scene's key: a scene's
+// movie.crf = 20 with --movie clip.mkv (lossless FFV1) is the scene's key, not a --crf
+// the user never gave.
+InputError blamed(const SettingsProblem& problem, const MovieSettings& m, const MovieOverrides& o) {
+    const std::string flag = flag_for(problem.field, o);
+    if (!flag.empty()) return InputError(flag + ": " + problem.message);
+    return InputError(m.source + ": movie." + problem.field + ": " + problem.message +
+                      " (a key of the scene; override it with --set movie." + problem.field +
+                      "=...)");
+}
+
+} // namespace
+
 void apply_overrides(MovieSettings& m, const MovieOverrides& o) {
     auto take = [](auto& field, const auto& value) {
         if (value) field = *value;
@@ -200,9 +231,7 @@ void apply_overrides(MovieSettings& m, const MovieOverrides& o) {
     take(m.frame_interval, o.frame_interval);
     take(m.plot_window, o.plot_window);
     take(m.orbit_panel, o.orbit_panel);
-    if (auto problem = check_encoder_settings(m.encoder, m.file))
-        throw InputError("--" + (problem->field == "file" ? std::string("movie") : problem->field) +
-                         ": " + problem->message);
+    if (auto problem = check_encoder_settings(m.encoder, m.file)) throw blamed(*problem, m, o);
     if (!(m.frame_interval > 0))
         throw InputError("--frame-interval: must be > 0, got " + std::to_string(m.frame_interval));
     if (!(m.plot_window >= 0))

@@ -69,6 +69,10 @@ OrbitSummary orbit_of(const std::vector<double>& smooth_large_left) {
     return {std::max(left_share, 1 - left_share), left_share >= 0.5 ? "large left" : "large right"};
 }
 
+std::string full_oscillations(int n) {
+    return std::to_string(n) + (n == 1 ? " full oscillation" : " full oscillations");
+}
+
 void classify(PopulationSummary& s, const StateRules& rules) {
     const SpeciesSummary &small = s.species[kSmall], &large = s.species[kLarge];
     const bool small_swings = small.swing() > 0.4 && small.crossings >= 4;
@@ -84,12 +88,11 @@ void classify(PopulationSummary& s, const StateRules& rules) {
     if (!oscillating.empty()) {
         if (s.oscillations >= rules.min_periods) {
             s.state = oscillating;
-            s.reason = std::to_string(s.oscillations) + " full oscillations";
+            s.reason = full_oscillations(s.oscillations);
         } else {
             s.looks_like = oscillating;
-            s.reason = oscillating + "-like, but " + std::to_string(s.oscillations) +
-                       " full oscillations seen and " + std::to_string(rules.min_periods) +
-                       " needed";
+            s.reason = oscillating + "-like, but " + full_oscillations(s.oscillations) +
+                       " seen and " + std::to_string(rules.min_periods) + " needed";
         }
         return;
     }

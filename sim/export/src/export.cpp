@@ -141,4 +141,17 @@ void write_xdmf(const RunReader& run, const std::string& run_path, const std::st
     });
 }
 
+void write_counts_csv(const RunReader& run, const std::string& path) {
+    const std::vector<Counts> counts = run.counts();
+    write_text_file(path, [&](std::ostream& out) {
+        out << "time,small_left,small_right,large_left,large_right\n";
+        char line[128];
+        for (const Counts& c : counts) {
+            std::snprintf(line, sizeof line, "%.17g,%d,%d,%d,%d\n", c.time, c.left[kSmall],
+                          c.right[kSmall], c.left[kLarge], c.right[kLarge]);
+            out << line;
+        }
+    });
+}
+
 } // namespace granclock

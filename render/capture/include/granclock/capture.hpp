@@ -6,6 +6,7 @@
 #include "granclock/render_scene.hpp"
 #include "granclock/run_loop.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +57,9 @@ struct PictureRequest {
     std::string codec;      // --codec: the movie's encoder; empty: the scene's, or the file's
     bool no_movie = false;  // --no-movie: none, whatever the scene asks
     bool no_stills = false; // --no-stills: none, whatever the scene asks
+    // Called with the movie's final settings before its sampler is made (the program
+    // announces the movie there, and may refuse it); may be empty.
+    std::function<void(const MovieSettings&)> before_movie;
 };
 
 // The samplers of a scene's [movie] and [stills] tables (and [camera], [colours]). Makes

@@ -50,6 +50,7 @@ std::optional<SettingsProblem> check_encoder_settings(const EncoderSettings& set
 // Everything a scene's [movie] table says; the lead's command line may override fields.
 struct MovieSettings {
     bool enabled = false; // the scene has a [movie] table
+    std::string source;   // the scene the keys come from, for errors about them
     std::string file;     // output path; the extension picks the container
     EncoderSettings encoder;
     bool codec_from_file = true; // no movie.codec: a new file name picks the codec again
@@ -64,7 +65,8 @@ struct MovieSettings {
 MovieSettings read_movie_settings(SceneReader& reader, const std::string& default_file);
 
 // Command-line overrides: each set field replaces the scene's value. apply_overrides
-// checks the result and names the flag (--movie, --codec, --crf, ...) in its InputError.
+// checks the result; its InputError names the flag that set the field (--movie, --codec,
+// --crf, ...), or else the scene and its key (scene.toml: movie.crf: ...).
 struct MovieOverrides {
     std::optional<std::string> file, codec, preset;
     std::optional<int> crf, width, height, threads;

@@ -1,6 +1,7 @@
 // A run's frames in the formats other tools open: extended XYZ (OVITO, ASE), H5MD (the
 // convention for molecular-dynamics data in HDF5) and an XDMF file that ParaView opens
-// on the run file itself. docs/export.md shows the tools opening them.
+// on the run file itself; its count series as CSV for any plotting tool. docs/export.md
+// shows the tools opening them.
 #pragma once
 
 #include "granclock/runfile.hpp"
@@ -26,5 +27,10 @@ void write_h5md(const RunReader& run, const std::string& path);
 // and species and radius as point attributes. The run file is named relative to the
 // XDMF file's folder, so that the two can move together.
 void write_xdmf(const RunReader& run, const std::string& run_path, const std::string& path);
+
+// The count series as CSV: a header line "time,small_left,small_right,large_left,
+// large_right", then one line per count sample, the time (every digit) and the spheres
+// of each species in each compartment.
+void write_counts_csv(const RunReader& run, const std::string& path);
 
 } // namespace granclock

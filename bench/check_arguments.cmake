@@ -1,0 +1,30 @@
+# cmake -D PROGRAM=... -P check_arguments.cmake
+# A benchmark's --help prints its usage and exits 0, and an unknown argument exits 2;
+# neither runs the benchmark nor writes a file (bench_flux once wrote one named --help).
+# It runs in a fresh folder under the system's temporary folder, removed pass or fail.
+set(tmp "$ENV{TMPDIR}")
+if(NOT tmp)
+  set(tmp /tmp)
+endif()
+string(RANDOM LENGTH 10 suffix)
+set(SCRATCH "${tmp}/granclock-bench-arguments-${suffix}")
+file(MAKE_DIRECTORY "${SCRATCH}")
+function(expect args wanted_status wanted_text)
+  execute_process(COMMAND "${PROGRAM}" ${args} WORKING_DIRECTORY "${SCRATCH}"
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  file(GLOB written "${SCRATCH}/*")
+  file(REMOVE_RECURSE "${SCRATCH}")
+  if(NOT status STREQUAL "${wanted_status}")
+    message(FATAL_ERROR "${PROGRAM} ${args}: exit ${status}, not ${wanted_status}: ${out}${err}")
+  endif()
+  if(NOT "${out}${err}" MATCHES "${wanted_text}")
+    message(FATAL_ERROR "${PROGRAM} ${args}: no '${wanted_text}' in: ${out}${err}")
+  endif()
+  if(written)
+    message(FATAL_ERROR "${PROGRAM} ${args} wrote ${written}")
+  endif()
+  file(MAKE_DIRECTORY "${SCRATCH}")
+endfunction()
+expect("--help" 0 "[Uu]sage")
+expect("--no-such-argument" 2 "error")
+file(REMOVE_RECURSE "${SCRATCH}")
