@@ -27,7 +27,12 @@ void check_outputs(const ExportArgs& a) {
     if (!a.counts.empty()) require_extension("--counts", a.counts, "the count series", {".csv"});
     require_separate_outputs(
         {{"run file", a.run_file}},
-        {{"--xyz", a.xyz}, {"--h5md", a.h5md}, {"--xdmf", a.xdmf}, {"--counts", a.counts}});
+        {{"--xyz", a.xyz},
+         {"--h5md", a.h5md},
+         {"--xdmf", a.xdmf},
+         {"--xdmf's data", a.xdmf.empty() ? "" : xdmf_data_path(a.xdmf)},
+         {"--xdmf's container", a.xdmf.empty() ? "" : container_vtk_path(a.xdmf)},
+         {"--counts", a.counts}});
 }
 
 int export_command(const ExportArgs& a) {
@@ -44,7 +49,9 @@ int export_command(const ExportArgs& a) {
     };
     if (!a.xyz.empty()) write_extended_xyz(run, a.xyz), wrote(a.xyz);
     if (!a.h5md.empty()) write_h5md(run, a.h5md), wrote(a.h5md);
-    if (!a.xdmf.empty()) write_xdmf(run, a.run_file, a.xdmf), wrote(a.xdmf);
+    if (!a.xdmf.empty())
+        write_xdmf(run, a.xdmf),
+            wrote(a.xdmf + ", " + xdmf_data_path(a.xdmf) + " and " + container_vtk_path(a.xdmf));
     if (!a.counts.empty()) {
         write_counts_csv(run, a.counts);
         std::printf("granclock: wrote %s (%s)\n", a.counts.c_str(),
@@ -64,7 +71,7 @@ void register_export(CLI::App& app, Command& chosen) {
     command->add_option("--xyz", args->xyz, "extended XYZ file to write (.xyz)");
     command->add_option("--h5md", args->h5md, "H5MD file to write (.h5md)");
     command->add_option("--xdmf", args->xdmf,
-                        "XDMF file to write (.xdmf), reading the run file where it is");
+                        "XDMF file to write (.xdmf), with its data in FILE.xdmf.h5 beside it");
     command->add_option("--counts", args->counts,
                         "CSV file of the count series to write (.csv): time, small_left, "
                         "small_right, large_left, large_right (docs/export.md)");

@@ -5,3 +5,13 @@ granclock_add_test(export_tests
   SOURCES test_export.cpp
   LIBS granclock_export granclock_run granclock_scene hdf5::hdf5
   LABELS unit)
+
+# The XDMF export in ParaView's own readers (Debian's python3-paraview, under Xvfb).
+find_program(PVPYTHON pvpython)
+find_program(XVFB_RUN xvfb-run)
+if(PVPYTHON AND XVFB_RUN)
+  add_test(NAME paraview_opens_the_exports
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.sh $<TARGET_FILE:granclock>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(paraview_opens_the_exports PROPERTIES LABELS paraview)
+endif()

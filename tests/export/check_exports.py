@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Reads granclock's exports with other tools' readers and checks them against the run
-file, read with h5py: extended XYZ through ASE, XDMF through an XML parser.
+file, read with h5py: extended XYZ through ASE, XDMF (and its data file) through an XML
+parser and h5py.
 
     check_exports.py xyz RUN.h5 FILE.xyz
     check_exports.py xdmf RUN.h5 FILE.xdmf
@@ -70,11 +71,34 @@ def check_xdmf(run, path):
     times = [float(t.get("Value")) for t in root.iter("Time")]
     if times != list(run["frames/time"][:]):
         fail("the grids' times are not the frames' times")
-    grids = [g for g in root.iter("Grid") if g.get("GridType") == "Uniform"]
-    for k, grid in enumerate(grids):
-        start = grid.find("Geometry/DataItem/DataItem").text.split()[0]
-        if int(start) != k:
-            fail(f"grid {k} reads frame {start}")
+    frames = root.find("Domain/Grid[@CollectionType='Temporal']")
+    for k, grid in enumerate(frames.findall("Grid")):
+        file, _, dataset = grid.find("Geometry/DataItem").text.strip().partition(":")
+        with h5py.File(os.path.join(folder, file), "r") as data:
+            if not np.array_equal(data[dataset][:], run["frames/positions"][k]):
+                fail(f"grid {k} ({dataset}) does not hold frame {k}'s positions")
+    check_container(root, folder, run)
+
+
+def check_container(root, folder, run):
+    """The container's lines: every corner of the box, the divider and the hole is a point."""
+    grid = root.find("Domain/Grid[@Name='container']")
+    if grid is None:
+        fail("no container grid")
+    file, _, dataset = grid.find("Geometry/DataItem").text.strip().partition(":")
+    with h5py.File(os.path.join(folder, file), "r") as data:
+        points = {tuple(p) for p in data[dataset][:]}
+    params = run["parameters"].attrs
+    length = 2 * params["container.compartment_width"]
+    depth, height = params["container.depth"], params["container.height"]
+    x = params["container.compartment_width"]
+    y0 = params["container.hole_center_y"] - params["container.hole_width"] / 2
+    z0 = params["container.hole_center_z"] - params["container.hole_height"] / 2
+    corners = [(a, b, c) for a in (0, length) for b in (0, depth) for c in (0, height)]
+    corners += [(x, y0, z0), (x, y0 + params["container.hole_width"], z0 + params["container.hole_height"])]
+    for corner in corners:
+        if tuple(float(v) for v in corner) not in points:
+            fail(f"the container's lines miss the corner {corner}")
 
 
 def main():

@@ -133,13 +133,14 @@ TEST_CASE("ASE reads the extended XYZ export as the run's frames", "[export]") {
     CHECK(python_check("xyz", run_path, xyz) != 0);
 }
 
-TEST_CASE("the XDMF export names only datasets of the run file, with their shapes", "[export]") {
+TEST_CASE("the XDMF export's data file holds every frame and the container's lines", "[export]") {
     const Scratch scratch;
     const std::string run_path = make_run(scratch);
     const std::string xdmf = scratch.file("exports/run.xdmf");
-    write_xdmf(RunReader(run_path), run_path, xdmf);
+    write_xdmf(RunReader(run_path), xdmf);
+    CHECK(std::filesystem::exists(xdmf_data_path(xdmf)));
     CHECK(python_check("xdmf", run_path, xdmf) == 0);
-    // Moved away from the run file, its relative paths no longer lead there.
+    // Moved away from its data file, its names no longer lead there.
     const std::string moved = scratch.file("run.xdmf");
     std::filesystem::copy_file(xdmf, moved);
     CHECK(python_check("xdmf", run_path, moved) != 0);

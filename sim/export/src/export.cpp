@@ -4,6 +4,7 @@
 #include "granclock/errors.hpp"
 #include "granclock/hdf5_wrap.hpp"
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -102,42 +103,136 @@ void write_h5md(const RunReader& run, const std::string& path) {
     });
 }
 
-void write_xdmf(const RunReader& run, const std::string& run_path, const std::string& path) {
+std::string xdmf_data_path(const std::string& xdmf_path) {
+    return xdmf_path + ".h5";
+}
+
+namespace {
+
+// The container's edges as line segments: the box's twelve, the divider's outline and the
+// hole's, so that the compartments show in a viewer.
+struct Segments {
+    std::vector<double> points;      // x y z each
+    std::vector<std::int32_t> lines; // two point indices each
+    std::size_t point_count() const { return points.size() / 3; }
+    std::size_t line_count() const { return lines.size() / 2; }
+    // A closed outline through the points given.
+    void add_loop(const std::vector<std::array<double, 3>>& corners) {
+        const auto first = static_cast<std::int32_t>(point_count());
+        for (const auto& p : corners)
+            points.insert(points.end(), p.begin(), p.end());
+        const auto n = static_cast<std::int32_t>(corners.size());
+        for (std::int32_t k = 0; k < n; ++k)
+            lines.insert(lines.end(), {first + k, first + (k + 1) % n});
+    }
+};
+
+Segments container_segments(const Container& c) {
+    const double L = c.length(), D = c.depth, H = c.height, x = c.divider_x();
+    Segments s;
+    for (const double z : {0.0, H}) // floor and ceiling outlines
+        s.add_loop({{0, 0, z}, {L, 0, z}, {L, D, z}, {0, D, z}});
+    for (const double y : {0.0, D}) // the four vertical edges, as two side outlines
+        s.add_loop({{0, y, 0}, {L, y, 0}, {L, y, H}, {0, y, H}});
+    s.add_loop({{x, 0, 0}, {x, D, 0}, {x, D, H}, {x, 0, H}});
+    s.add_loop({{x, c.hole_y_min(), c.hole_z_min()},
+                {x, c.hole_y_max(), c.hole_z_min()},
+                {x, c.hole_y_max(), c.hole_z_max()},
+                {x, c.hole_y_min(), c.hole_z_max()}});
+    return s;
+}
+
+// What the XDMF file reads: every frame's positions as a dataset of its own (no
+// hyperslab: ParaView's Xdmf3 readers load none), the particles' species and radius, and
+// the container's lines.
+void write_xdmf_data(const RunReader& run, const std::string& path, const Segments& container) {
+    const RunHeader& header = run.header();
+    const auto n = static_cast<hsize_t>(header.species.size());
+    h5::write_file_atomically(path, [&](const h5::Group& root) {
+        const h5::Group positions = root.create_group("positions");
+        for (std::size_t k = 0; k < run.frame_count(); ++k)
+            h5::Dataset::write_array(positions, std::to_string(k), {n, 3},
+                                     run.frame(k).positions.data());
+        const std::vector<std::int32_t> species(header.species.begin(), header.species.end());
+        h5::Dataset::write_array(root, "species", {n}, species.data());
+        const std::vector<double> r = radii(header);
+        h5::Dataset::write_array(root, "radius", {n}, r.data());
+        const h5::Group box = root.create_group("container");
+        h5::Dataset::write_array(box, "points", {container.point_count(), 3},
+                                 container.points.data());
+        h5::Dataset::write_array(box, "lines", {container.line_count(), 2}, container.lines.data());
+    });
+}
+
+std::string hdf_item(const std::string& dimensions, const char* type, int precision,
+                     const std::string& source) {
+    return "<DataItem Dimensions=\"" + dimensions + "\" NumberType=\"" + type + "\" Precision=\"" +
+           std::to_string(precision) + "\" Format=\"HDF\">" + source + "</DataItem>";
+}
+
+// The container's lines as a legacy VTK file, which every ParaView reader opens (the Xdmf3
+// readers read only the XDMF file's first grid, the frames).
+void write_container_vtk(const Segments& container, const std::string& path) {
+    write_text_file(path, [&](std::ostream& out) {
+        out << "# vtk DataFile Version 3.0\n"
+            << "granclock container: the box, the divider and the hole (lengths in r1)\n"
+            << "ASCII\nDATASET POLYDATA\nPOINTS " << container.point_count() << " double\n";
+        char line[96];
+        for (std::size_t k = 0; k < container.point_count(); ++k) {
+            std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", container.points[3 * k],
+                          container.points[3 * k + 1], container.points[3 * k + 2]);
+            out << line;
+        }
+        out << "LINES " << container.line_count() << " " << 3 * container.line_count() << "\n";
+        for (std::size_t k = 0; k < container.line_count(); ++k)
+            out << "2 " << container.lines[2 * k] << " " << container.lines[2 * k + 1] << "\n";
+    });
+}
+
+} // namespace
+
+std::string container_vtk_path(const std::string& xdmf_path) {
+    return std::filesystem::path(xdmf_path).replace_extension(".container.vtk").string();
+}
+
+void write_xdmf(const RunReader& run, const std::string& path) {
     namespace fs = std::filesystem;
     const RunHeader& header = run.header();
-    const std::size_t n = header.species.size(), frames = run.frame_count();
-    const fs::path folder = fs::absolute(path).parent_path();
-    const std::string file = fs::relative(fs::absolute(run_path), folder).string();
+    const std::string n = std::to_string(header.species.size());
+    const std::string data = fs::path(xdmf_data_path(path)).filename().string();
+    const Segments container = container_segments(header.scene.system.container);
+    write_xdmf_data(run, xdmf_data_path(path), container);
+    write_container_vtk(container, container_vtk_path(path));
     const std::vector<double> times = run.frame_times();
     write_text_file(path, [&](std::ostream& out) {
         out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
             << "  <Grid Name=\"" << header.scene.name
             << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-        for (std::size_t k = 0; k < frames; ++k) {
+        for (std::size_t k = 0; k < times.size(); ++k) {
             char time[32];
             std::snprintf(time, sizeof time, "%.17g", times[k]);
             out << "   <Grid Name=\"frame " << k << "\" GridType=\"Uniform\">\n"
                 << "    <Time Value=\"" << time << "\"/>\n"
                 << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-                << "    <Geometry GeometryType=\"XYZ\">\n"
-                << "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"1 " << n << " 3\">\n"
-                << "      <DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0 1 1 1 1 " << n
-                << " 3</DataItem>\n"
-                << "      <DataItem Dimensions=\"" << frames << " " << n
-                << " 3\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" << file
-                << ":/frames/positions</DataItem>\n"
-                << "     </DataItem>\n    </Geometry>\n"
-                << "    <Attribute Name=\"species\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-                << "     <DataItem Dimensions=\"" << n
-                << "\" NumberType=\"UChar\" Precision=\"1\" Format=\"HDF\">" << file
-                << ":/particles/species</DataItem>\n    </Attribute>\n"
-                << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-                << "     <DataItem Dimensions=\"" << n
-                << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file
-                << ":/particles/radius</DataItem>\n    </Attribute>\n"
+                << "    <Geometry GeometryType=\"XYZ\">"
+                << hdf_item(n + " 3", "Float", 4, data + ":/positions/" + std::to_string(k))
+                << "</Geometry>\n"
+                << "    <Attribute Name=\"species\" AttributeType=\"Scalar\" Center=\"Node\">"
+                << hdf_item(n, "Int", 4, data + ":/species") << "</Attribute>\n"
+                << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">"
+                << hdf_item(n, "Float", 8, data + ":/radius") << "</Attribute>\n"
                 << "   </Grid>\n";
         }
-        out << "  </Grid>\n </Domain>\n</Xdmf>\n";
+        const std::string points = std::to_string(container.point_count());
+        const std::string lines = std::to_string(container.line_count());
+        out << "  </Grid>\n"
+            << "  <Grid Name=\"container\" GridType=\"Uniform\">\n"
+            << "   <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\""
+            << lines << "\">" << hdf_item(lines + " 2", "Int", 4, data + ":/container/lines")
+            << "</Topology>\n"
+            << "   <Geometry GeometryType=\"XYZ\">"
+            << hdf_item(points + " 3", "Float", 8, data + ":/container/points")
+            << "</Geometry>\n  </Grid>\n </Domain>\n</Xdmf>\n";
     });
 }
 
