@@ -32,6 +32,8 @@ struct PlotArgs {
     std::optional<double> D, vb;
     std::string counts, orbit, flow, phase_diagram; // output files
     std::optional<double> from, to;
+    std::optional<double> smooth;     // --smooth T: the orbit's moving average
+    bool with_model = false;          // --with-model: the run's flux model below its counts
     std::string size;                 // --size WxH in points; empty: each figure's own
     std::optional<std::string> title; // --title: replaces the figure's own
 };
@@ -159,7 +161,9 @@ struct Window {
     }
 };
 
-void write_series_plots(const PlotArgs& a, const CountSeries& all, const std::string& own_title) {
+// `smoothing_share`: the orbit's default moving average, a share of the shown span.
+void write_series_plots(const PlotArgs& a, const CountSeries& all, const std::string& own_title,
+                        double smoothing_share) {
     const std::string title = a.title.value_or(own_title);
     const Window window(a);
     const CountSeries series = window.cut(all);
@@ -170,6 +174,9 @@ void write_series_plots(const PlotArgs& a, const CountSeries& all, const std::st
     if (!a.orbit.empty()) {
         OrbitPlotOptions o;
         o.title = title;
+        o.mark_last_point = false; // a file has no "now"
+        o.smoothing =
+            a.smooth.value_or((series.time.back() - series.time.front()) * smoothing_share);
         save_orbit(a.orbit, series, o, size_or(a, {252, 252}));
         std::printf("wrote %s\n", a.orbit.c_str());
     }
@@ -181,6 +188,33 @@ std::string drive_title(double vb) {
     return text;
 }
 
+// The model's time series (Fig. 2(b)) from the scene's [initial] fractions.
+CountSeries model_series(const ModelScene& loaded) {
+    const flux::FluxModel model(loaded.parameters);
+    const auto run = flux::find_attractor(model, flux::initial_state(loaded.scene.initial),
+                                          loaded.settings.attractor);
+    return series_of(run.trajectory);
+}
+
+// The paper's Fig. 2 on one page: the run's counts above, below the flux model of the
+// run's own scene at its V_b.
+void write_counts_with_model(const PlotArgs& a, const RunReader& run, const CountSeries& all) {
+    SceneReader reader(run.header().scene_text, a.run_file + " (scene)", {});
+    const ModelScene loaded = read_model_scene(reader, {}, {});
+    const Window window(a);
+    const std::string title = a.title.value_or(drive_title(run.header().scene.system.drive.vb));
+    char model_title[96];
+    std::snprintf(model_title, sizeof model_title, "flux model, <i>D</i> = %.4g",
+                  loaded.parameters.D);
+    CountPlotOptions below;
+    below.title = model_title;
+    const CountSeries series = window.cut(all);
+    save_count_plots(a.counts,
+                     {{series, window.count_options(title)}, {model_series(loaded), below}},
+                     size_or(a, {360, 432}));
+    std::printf("wrote %s (%zu samples and the flux model)\n", a.counts.c_str(), series.size());
+}
+
 int plot_run(const PlotArgs& a) {
     if (!a.flow.empty())
         throw InputError("plot: --flow draws the flux model; use it with --model SCENE");
@@ -189,12 +223,25 @@ int plot_run(const PlotArgs& a) {
     if (counts.size() < 2)
         throw InputError(a.run_file + ": the run has fewer than two count samples "
                                       "(set output.count_interval)");
-    write_series_plots(a, series_of(counts), drive_title(run.header().scene.system.drive.vb));
+    if (a.with_model && a.counts.empty())
+        throw InputError("plot: --with-model draws below the count plot; give --counts FILE");
+    const CountSeries series = series_of(counts);
+    PlotArgs rest = a; // what is left once --with-model has drawn the counts
+    if (a.with_model) {
+        write_counts_with_model(a, run, series);
+        rest.counts.clear();
+    }
+    // Integer counts: the raw orbit is a staircase, a moving average over a fiftieth
+    // of the span makes it a curve.
+    if (!rest.counts.empty() || !rest.orbit.empty())
+        write_series_plots(rest, series, drive_title(run.header().scene.system.drive.vb), 1.0 / 50);
     return 0;
 }
 
 int plot_model(const PlotArgs& a) {
-    const auto [scene, settings, parameters] = load_model_scene(a.model_scene, a.sets, a.D, a.vb);
+    if (a.with_model) throw InputError("plot: --with-model goes with a RUN file, not --model");
+    const ModelScene loaded = load_model_scene(a.model_scene, a.sets, a.D, a.vb);
+    const auto& [scene, settings, parameters] = loaded;
     const flux::FluxModel model(parameters);
     char title[96];
     std::snprintf(title, sizeof title, "flux model, <i>D</i> = %.4g", model.parameters().D);
@@ -207,11 +254,8 @@ int plot_model(const PlotArgs& a) {
             "wrote %s (%s)\n", a.flow.c_str(),
             count_of(static_cast<long long>(diagram.fixed_points.size()), "fixed point").c_str());
     }
-    if (!a.counts.empty() || !a.orbit.empty()) {
-        const auto run =
-            flux::find_attractor(model, flux::initial_state(scene.initial), settings.attractor);
-        write_series_plots(a, series_of(run.trajectory), title);
-    }
+    if (!a.counts.empty() || !a.orbit.empty())
+        write_series_plots(a, model_series(loaded), title, 0.0); // already smooth
     return 0;
 }
 
@@ -221,8 +265,7 @@ int plot_phase_diagram(const PlotArgs& a) {
         throw InputError("plot: --phase-diagram draws a sweep; give its results.h5");
     if (!a.counts.empty() || !a.orbit.empty() || !a.flow.empty() || !a.sets.empty() || a.D || a.vb)
         throw InputError("plot: --phase-diagram goes with a results file only (and --model)");
-    save_phase_figure(a.phase_diagram, phase_figure_of(a.run_file, a.model_scene),
-                      size_or(a, {612, 540}));
+    save_sweep_figure(a.phase_diagram, a.run_file, a.model_scene, size_or(a, {0, 0}));
     std::printf("wrote %s\n", a.phase_diagram.c_str());
     return 0;
 }
@@ -265,6 +308,12 @@ void register_plot(CLI::App& app, Command& chosen) {
         ->excludes(d);
     plot->add_option("--counts", args->counts, "n_{i,sigma}(t) plot (Fig. 2)");
     plot->add_option("--orbit", args->orbit, "the orbit in the n_1r-n_2r plane (Fig. 4b)");
+    plot->add_option("--smooth", args->smooth,
+                     "orbit: moving average over this many time units (0: the raw samples; "
+                     "default: the span / 50 for a run, 0 for the model)")
+        ->check(finite_number(0, HUGE_VAL));
+    plot->add_flag("--with-model", args->with_model,
+                   "counts of a run: the flux model of its scene and V_b below (Fig. 2)");
     plot->add_option("--flow", args->flow, "model: flow diagram (Fig. 3)");
     plot->add_option("--phase-diagram", args->phase_diagram,
                      "sweep results (results.h5): states over phi2 and V_b beside the flux "

@@ -37,6 +37,7 @@ struct DrawArgs {
     int samples = 0;
     std::string camera;
     std::string colour_by;
+    double dpi = 0;
     std::vector<std::string> sets;
 };
 
@@ -80,6 +81,8 @@ void add_draw_options(CLI::App* sub, DrawArgs& args) {
         ->check(CLI::IsMember(render::camera_preset_names()));
     sub->add_option("--colour-by", args.colour_by, "sphere colours")
         ->check(CLI::IsMember(render::colour_by_names()));
+    sub->add_option("--dpi", args.dpi, "resolution stored in the PNG (default: stills.dpi)")
+        ->check(finite_number(1.0, 1e5));
     sub->add_option("--set", args.sets, "override a scene key, e.g. colours.small=\"#202020\"")
         ->check(one_line());
 }
@@ -114,6 +117,7 @@ render::RenderOptions options_for(const RunReader& run, const DrawArgs& args) {
     refuse_unread(reader, [](const std::string& key) { return !key.starts_with("movie."); });
     if (!args.size.empty()) std::tie(options.width, options.height) = parse_size(args.size);
     if (args.samples != 0) options.samples = args.samples;
+    if (args.dpi != 0) options.dpi = args.dpi;
     return options;
 }
 
@@ -215,7 +219,7 @@ std::vector<double> strip_times(const RunFrames& frames, const RenderArgs& args)
 MovieSettings movie_settings_for(const RunReader& run, const RenderArgs& args) {
     SceneReader reader(run.header().scene_text, args.run_file + " (scene)", args.sets);
     MovieSettings settings =
-        read_movie_settings(reader, "media/" + run.header().scene.name + ".mp4");
+        read_movie_settings(reader, "out/" + run.header().scene.name + ".mp4");
     refuse_unread(reader, [](const std::string& key) { return key.starts_with("movie."); });
     MovieOverrides overrides = args.movie;
     if (!args.size.empty()) std::tie(overrides.width, overrides.height) = parse_size(args.size);
@@ -303,7 +307,8 @@ int render_command(const RenderArgs& args) {
     render::Renderer renderer;
     if (!args.still.empty()) {
         const std::size_t k = still_frame(stored.frames(), times, args.still);
-        render::write_still(renderer, stored.view_of(stored.draw(k, options)), options, args.out);
+        render::write_still(renderer, stored.view_of(stored.draw(k, options)), options, args.out,
+                            times[k]);
         std::printf("wrote %s (frame %zu, t = %g)\n", args.out.c_str(), k, times[k]);
         return 0;
     }
@@ -316,15 +321,13 @@ int render_command(const RenderArgs& args) {
     for (double t : strip_times(stored, args)) {
         const std::size_t k = stored.frames().nearest_frame(t);
         drawn.push_back(stored.draw(k, panel));
-        char label[64];
-        std::snprintf(label, sizeof label, "(b%zu) t = %g", drawn.size(), times[k]);
-        labels.push_back(label);
-        std::printf("%s: frame %zu\n", label, k);
+        labels.push_back(render::panel_label(panel, static_cast<int>(drawn.size()), times[k]));
+        std::printf("%s: frame %zu\n", labels.back().c_str(), k);
     }
     std::vector<render::FrameView> views;
     for (const auto& d : drawn)
         views.push_back(stored.view_of(d));
-    write_png(render::draw_strip(renderer, views, panel, labels), args.out);
+    write_png(render::draw_strip(renderer, views, panel, labels), args.out, panel.dpi);
     std::printf("wrote %s\n", args.out.c_str());
     return 0;
 }

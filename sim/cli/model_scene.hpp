@@ -18,9 +18,8 @@ struct ModelScene {
 };
 
 // D or V_b, when given, replace what the scene's drive implies (flux::parameters_of).
-inline ModelScene load_model_scene(const std::string& path, const std::vector<std::string>& sets,
-                                   std::optional<double> D, std::optional<double> vb) {
-    SceneReader reader = SceneReader::from_file(path, sets);
+inline ModelScene read_model_scene(SceneReader& reader, std::optional<double> D,
+                                   std::optional<double> vb) {
     ModelScene loaded{read_scene(reader), flux::read_model_settings(reader), {}};
     for (const char* table : {"output", "engine", "camera", "colours", "movie", "stills"})
         reader.skip(table);
@@ -28,6 +27,12 @@ inline ModelScene load_model_scene(const std::string& path, const std::vector<st
     loaded.parameters = flux::parameters_of(loaded.scene.system, D, vb);
     loaded.parameters.temperature_law = loaded.settings.temperature_law;
     return loaded;
+}
+
+inline ModelScene load_model_scene(const std::string& path, const std::vector<std::string>& sets,
+                                   std::optional<double> D, std::optional<double> vb) {
+    SceneReader reader = SceneReader::from_file(path, sets);
+    return read_model_scene(reader, D, vb);
 }
 
 } // namespace granclock::cli

@@ -13,7 +13,9 @@ namespace granclock::cli {
 namespace {
 
 const std::string kPhi2 = "<i>φ</i><sub>2</sub>";
-const std::string kVb = "<i>V</i><sub>b</sub>";
+const std::string kVb = "<i>V</i><sub>b</sub> / (4<i>g</i><i>r</i><sub>1</sub>)<sup>1/2</sup>";
+// Periods are in the simulation's time unit (docs/scene-keys.md).
+const std::string kPeriod = "period / (<i>r</i><sub>1</sub>/<i>g</i>)<sup>1/2</sup>";
 
 // The model's grid: phi2 in steps of 0.025 over the sweep's range, D over [10, 250],
 // where its HOM, OSC and ASC lie for these mixtures.
@@ -56,7 +58,8 @@ void add_simulation(PhaseFigure& figure, const std::vector<CellResult>& cells,
     figure.simulation.y_label = kVb;
     figure.simulation.title = "simulation: the replicas' majority (paler: less agreement)";
     figure.simulation_period.x_label = kVb;
-    figure.simulation_period.y_label = "period";
+    figure.simulation_period.y_label = kPeriod;
+    figure.simulation_period.legend_beside = true;
     figure.simulation_period.title = "simulation: period (open: too few periods seen)";
 }
 
@@ -123,15 +126,79 @@ void add_model(PhaseFigure& figure, const std::vector<CellResult>& cells, const 
         "16π<i>gh</i>(1−<i>e</i><sup>2</sup>)<sup>2</sup>/<i>v</i><sub>b</sub><sup>2</sup>";
     figure.model.title = "flux model";
     figure.model_period.x_label = "<i>D</i>";
-    figure.model_period.y_label = "period";
+    figure.model_period.y_label = kPeriod;
+    figure.model_period.legend_beside = true;
     figure.model_period.title = "flux model: period of the limit cycle";
+}
+
+// The axes whose value differs between grid points (an axis of one value fixes a key).
+std::vector<std::string> varying_axes(const std::vector<CellResult>& cells) {
+    std::vector<std::string> varying;
+    for (std::size_t k = 0; k < cells.front().parameters.size(); ++k)
+        for (const CellResult& cell : cells)
+            if (cell.parameters[k].second != cells.front().parameters[k].second) {
+                varying.push_back(cell.parameters[k].first);
+                break;
+            }
+    return varying;
+}
+
+std::vector<CellResult> cells_of(const std::string& results_h5) {
+    std::vector<CellResult> cells = read_cells(results_h5);
+    if (cells.empty()) throw InputError(results_h5 + ": the sweep has no grid points with results");
+    if (cells.front().parameters.empty())
+        throw InputError(results_h5 + ": the sweep has no axes to plot against");
+    return cells;
 }
 
 } // namespace
 
+SweepLineFigure sweep_line_of(const std::vector<CellResult>& cells, const std::string& key,
+                              const std::string& results_h5) {
+    SweepLineFigure figure;
+    const std::string label = key == "drive.vb" ? kVb : key;
+    PeriodCurve curve{"simulation", {}, {}, {}};
+    for (const CellResult& cell : cells) {
+        const double x = parameter(cell, key, results_h5);
+        const std::string shown = cell.looks_like.empty() ? cell.state : cell.looks_like + "-like";
+        figure.states.marks.push_back({{x, cell.agreement}, shown, 1});
+        if (cell.period > 0) {
+            curve.points.push_back({x, cell.period});
+            curve.errors.push_back(cell.period_error);
+            curve.open.push_back(cell.state != "OSC" && cell.state != "d-OSC");
+        }
+    }
+    if (!curve.points.empty()) figure.periods.curves.push_back(std::move(curve));
+    figure.states.x_label = figure.periods.x_label = label;
+    figure.states.y_label = "agreement of the replicas";
+    figure.states.title = "simulation: each grid point's majority state";
+    figure.periods.y_label = kPeriod;
+    figure.periods.legend_beside = true;
+    figure.periods.title = "period, with its standard error (open: too few periods seen)";
+    return figure;
+}
+
+void save_sweep_figure(const std::string& path, const std::string& results_h5,
+                       const std::string& model_scene, FigureSize size) {
+    const std::vector<CellResult> cells = cells_of(results_h5);
+    const bool own_size = size.width_pt == 0;
+    const std::vector<std::string> varying = varying_axes(cells);
+    if (varying.size() < 2) {
+        if (!model_scene.empty())
+            throw InputError("plot: --model goes with a sweep over phi2 and drive.vb; " +
+                             results_h5 + " sweeps one axis");
+        const std::string key =
+            varying.empty() ? cells.front().parameters.front().first : varying.front();
+        save_sweep_line_figure(path, sweep_line_of(cells, key, results_h5),
+                               own_size ? FigureSize{612, 432} : size);
+        return;
+    }
+    save_phase_figure(path, phase_figure_of(results_h5, model_scene),
+                      own_size ? FigureSize{612, 540} : size);
+}
+
 PhaseFigure phase_figure_of(const std::string& results_h5, const std::string& model_scene) {
-    const std::vector<CellResult> cells = read_cells(results_h5);
-    if (cells.empty()) throw InputError(results_h5 + ": the sweep has no grid points with results");
+    const std::vector<CellResult> cells = cells_of(results_h5);
     PhaseFigure figure;
     add_simulation(figure, cells, results_h5);
     add_model(figure, cells, model_scene.empty() ? results_scene(results_h5) : model_scene,

@@ -168,11 +168,46 @@ TEST_CASE("a strip takes explicit times, labels each panel with its time, and fi
     CHECK(r.out.find("(b2) t = 50: frame 10") != std::string::npos);
     CHECK(r.out.find("wrote " + strip) != std::string::npos);
     const Image image = read_png(strip);
-    CHECK(image.width == 3 * (720 * 7 / 10)); // three panels as narrow as the box
+    // Three panels as narrow as the box, after the key's column: at a height of 720 its
+    // text is 20 px, 9 of them wide plus a margin of 24.
+    CHECK(image.width == 204 + 3 * (720 * 7 / 10));
     const Result outside = run_granclock("render '" + ci_run() + "' --times 0,5000 --out x.png");
     CHECK(outside.exit_code == 2);
     CHECK(outside.err.find("--times 5000: the run's frames span t = 0 to 200") !=
           std::string::npos);
+}
+
+TEST_CASE("stills for papers: --dpi in the PNG, the side-ortho view, labels, Fig. 2 with the model",
+          "[cli]") {
+    const std::string still = in_scratch("side.png");
+    const Result r =
+        run_granclock("render '" + ci_run() + "' --still t=100 --dpi 600 " +
+                      "--camera side-ortho --size 320x320 --set 'stills.label=\"(c)\"'" +
+                      " --out '" + still + "'");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const std::string bytes = read_file(still);
+    const auto at = bytes.find("pHYs");
+    REQUIRE(at != std::string::npos);
+    CHECK(bytes.substr(at + 4, 4) == std::string("\x00\x00\x5c\x46", 4)); // 23622 per metre
+    const Result labels =
+        run_granclock("render '" + ci_run() + "' --times 0,50 --set 'stills.label=\"(a#)\"' " +
+                      "--set stills.time_stamp=false --out '" + in_scratch("labels.png") + "'");
+    CHECK(labels.out.find("(a2): frame 10") != std::string::npos);
+    const Result bad = run_granclock("render '" + ci_run() + "' --still 0 --out x.png " +
+                                     "--set 'colours.background=\"none\"'");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("colours.background") != std::string::npos);
+    const std::string fig2 = in_scratch("fig2.png");
+    const Result plot =
+        run_granclock("plot '" + ci_run() + "' --counts '" + fig2 + "' --with-model --orbit '" +
+                      in_scratch("orbit.png") + "' --smooth 10");
+    INFO(plot.err);
+    REQUIRE(plot.exit_code == 0);
+    CHECK(plot.out.find("and the flux model") != std::string::npos);
+    CHECK(read_png(fig2).height == 432 * 300 / 72); // two plots stacked: a taller page
+    CHECK(run_granclock("plot --model scenes/model-psi19.toml --counts x.png --with-model")
+              .exit_code == 2);
 }
 
 TEST_CASE("plot takes the figure's size in points and its title", "[cli]") {

@@ -191,13 +191,21 @@ TEST_CASE("plot --phase-diagram draws a sweep's results beside the model", "[cli
         REQUIRE(r.exit_code == 0);
         CHECK(read_file(figure).rfind(start, 0) == 0);
     }
-    // A sweep without a phi2 axis has no phase diagram: one line naming what is missing.
+    // A sweep over one axis: its states and periods against that axis; the flux model's
+    // phase diagram needs phi2, so --model is refused in one line.
     const std::string flat = write_sweep("flat.toml", 200, kGrid, "\"initial.seed\" = [1]");
     REQUIRE(run_granclock("sweep '" + flat + "' --quiet").exit_code == 0);
-    const Result r = run_granclock("plot '" + in_scratch("flat") +
-                                   "/results.h5' --phase-diagram '" + in_scratch("flat.pdf") + "'");
+    const std::string line = in_scratch("flat.png");
+    const Result drawn = run_granclock("plot '" + in_scratch("flat") +
+                                       "/results.h5' --phase-diagram '" + line + "'");
+    INFO(drawn.err);
+    CHECK(drawn.exit_code == 0);
+    CHECK(read_file(line).rfind("\x89PNG", 0) == 0);
+    const Result r =
+        run_granclock("plot '" + in_scratch("flat") + "/results.h5' --phase-diagram '" +
+                      in_scratch("flat.pdf") + "' --model '" + model + "'");
     CHECK(r.exit_code == 2);
-    CHECK(r.err.find("no phi2") != std::string::npos);
+    CHECK(r.err.find("sweeps one axis") != std::string::npos);
     CHECK_FALSE(fs::exists(in_scratch("flat.pdf")));
 }
 

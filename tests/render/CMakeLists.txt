@@ -13,7 +13,7 @@ granclock_add_test(test_render_math
 # "unit": they pass under ASan/UBSan, but LeakSanitizer reports the caches that
 # libOSMesa and fontconfig never free (no frame of ours in those reports).
 granclock_add_test(test_render_gl
-  SOURCES test_renderer.cpp test_frame_check.cpp test_golden.cpp
+  SOURCES test_renderer.cpp test_frame_check.cpp test_golden.cpp test_stills.cpp
   LIBS granclock_golden_frames LABELS render)
 
 add_executable(render_golden render_golden.cpp)

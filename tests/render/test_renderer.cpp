@@ -229,23 +229,28 @@ TEST_CASE("a strip puts the panels side by side with a label under each") {
     RenderOptions o = white_picture();
     Renderer renderer;
     const Image strip = draw_strip(renderer, frames, o, {"(b1)", "(b2)"});
-    REQUIRE(strip.width == 2 * o.width);
+    const int key = strip_key_width(o); // the key's column, left of the panels
+    REQUIRE(strip.width == key + 2 * o.width);
     REQUIRE(strip.height == o.height + o.height / 8);
-    RenderOptions without_key = o; // the key is drawn on the first panel only
+    RenderOptions without_key = o; // the key in its column only, on no panel
     without_key.colours.key = false;
+    const Image first = renderer.draw(a.view(), without_key);
     const Image second = renderer.draw(b.view(), without_key);
     for (int y = 0; y < o.height; y += 7)
-        for (int x = 0; x < o.width; x += 7)
+        for (int x = 0; x < o.width; x += 7) {
+            CHECK(std::equal(first.pixel(x, y), first.pixel(x, y) + 4, strip.pixel(key + x, y)));
             CHECK(std::equal(second.pixel(x, y), second.pixel(x, y) + 4,
-                             strip.pixel(o.width + x, y)));
+                             strip.pixel(key + o.width + x, y)));
+        }
     // Text in each label band, none in the band's corners.
     for (int panel = 0; panel < 2; ++panel) {
         long ink = 0;
+        const int left = key + panel * o.width;
         for (int y = o.height; y < strip.height; ++y)
-            for (int x = panel * o.width; x < (panel + 1) * o.width; ++x)
+            for (int x = left; x < left + o.width; ++x)
                 ink += strip.pixel(x, y)[0] < 128 ? 1 : 0;
         CHECK(ink > 20);
-        CHECK(strip.pixel(panel * o.width + 2, strip.height - 2)[0] == 255);
+        CHECK(strip.pixel(left + 2, strip.height - 2)[0] == 255);
     }
 }
 

@@ -1,5 +1,6 @@
 # Tests of granclock_plot and granclock_video, on synthetic frames and count series.
 granclock_add_test(test_plot SOURCES test_plot.cpp test_phase_plot.cpp test_loglog_plot.cpp
+  test_paper_plots.cpp
   LIBS granclock_plot granclock_png LABELS unit)
 granclock_add_test(test_video
   SOURCES test_movie_writer.cpp test_movie_settings.cpp test_movie_frame.cpp test_pipeline.cpp

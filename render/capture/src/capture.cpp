@@ -49,7 +49,7 @@ void StillsSampler::capture(const Trajectory& trajectory, RunLog&) {
     render::write_still(renderer_,
                         render::frame_of(trajectory.system(), positions, trajectory.species(),
                                          trajectory.floor_height(), speeds),
-                        stills_.options, path);
+                        stills_.options, path, trajectory.time());
     written_.push_back(path);
     ++next_;
 }
@@ -65,7 +65,7 @@ std::vector<std::unique_ptr<Sampler>> picture_samplers(SceneReader& reader, cons
                       scene.outputs.duration);
         throw reader.error("stills.times", message);
     }
-    MovieSettings movie = read_movie_settings(reader, "media/" + scene.name + ".mp4");
+    MovieSettings movie = read_movie_settings(reader, "out/" + scene.name + ".mp4");
     if (request.no_movie && !request.movie_file.empty())
         throw InputError("--no-movie: give it or --movie " + request.movie_file + ", not both");
     if (!request.movie_file.empty() || !request.codec.empty()) {

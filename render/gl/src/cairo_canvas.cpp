@@ -6,16 +6,22 @@
 namespace granclock::render::detail {
 namespace {
 
-// Cairo's ARGB32 is a native-endian 32-bit word per pixel; Image is R, G, B, A bytes.
-// Only opaque pictures pass here, so premultiplication changes nothing.
+// Cairo's ARGB32 is a native-endian 32-bit word per premultiplied pixel; Image is
+// straight R, G, B, A bytes (alpha below 255 only over a transparent background).
 std::uint32_t to_argb(const std::uint8_t* p) {
-    return 0xff000000u | (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
+    const std::uint32_t a = p[3];
+    auto times_alpha = [a](std::uint32_t c) { return (c * a + 127) / 255; };
+    return (a << 24) | (times_alpha(p[0]) << 16) | (times_alpha(p[1]) << 8) | times_alpha(p[2]);
 }
 void from_argb(std::uint32_t v, std::uint8_t* p) {
-    p[0] = (v >> 16) & 0xff;
-    p[1] = (v >> 8) & 0xff;
-    p[2] = v & 0xff;
-    p[3] = 0xff;
+    const std::uint32_t a = v >> 24;
+    auto over_alpha = [a](std::uint32_t c) {
+        return static_cast<std::uint8_t>(a == 0 ? 0 : std::min(255u, (c * 255 + a / 2) / a));
+    };
+    p[0] = over_alpha((v >> 16) & 0xff);
+    p[1] = over_alpha((v >> 8) & 0xff);
+    p[2] = over_alpha(v & 0xff);
+    p[3] = static_cast<std::uint8_t>(a);
 }
 
 struct LayoutFree {

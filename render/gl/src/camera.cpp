@@ -53,6 +53,15 @@ Matrix4d perspective(double fov_y, double aspect, double near, double far) {
     return m;
 }
 
+Matrix4d orthographic(double half_height, double aspect, double near, double far) {
+    Matrix4d m = Matrix4d::Identity();
+    m(0, 0) = 1.0 / (half_height * aspect);
+    m(1, 1) = 1.0 / half_height;
+    m(2, 2) = -2.0 / (far - near);
+    m(2, 3) = -(far + near) / (far - near);
+    return m;
+}
+
 std::array<Vector3d, 8> box_corners(const Vector3d& low, const Vector3d& high) {
     std::array<Vector3d, 8> corners;
     for (int i = 0; i < 8; ++i)
@@ -61,27 +70,48 @@ std::array<Vector3d, 8> box_corners(const Vector3d& low, const Vector3d& high) {
     return corners;
 }
 
-// The eye on the preset's direction at the smallest distance from which every corner
-// of the framed box lies inside the picture less its margin.
-Vector3d fitted_eye(const Camera& camera, const std::array<Vector3d, 8>& corners,
-                    const Vector3d& centre, double aspect) {
+// The eye's frame for a preset's direction: towards the eye, right and up on screen.
+struct Axes {
+    Vector3d to_eye, right, up;
+};
+
+Axes preset_axes(const Camera& camera) {
     const double az = radians(camera.azimuth_degrees);
     const double el = radians(camera.elevation_degrees);
     const Vector3d to_eye(std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el));
     const Vector3d forward = -to_eye;
     const Vector3d world_up = std::abs(forward.z()) > 0.999 ? Vector3d::UnitY() : Vector3d::UnitZ();
     const Vector3d right = forward.cross(world_up).normalized();
-    const Vector3d up = right.cross(forward);
+    return {to_eye, right, right.cross(forward)};
+}
+
+// The eye on the preset's direction at the smallest distance from which every corner
+// of the framed box lies inside the picture less its margin.
+Vector3d fitted_eye(const Camera& camera, const std::array<Vector3d, 8>& corners,
+                    const Vector3d& centre, double aspect) {
+    const Axes a = preset_axes(camera);
     const double tan_y = std::tan(0.5 * radians(camera.fov_y_degrees)) * (1.0 - camera.margin);
     const double tan_x = tan_y * aspect;
     double distance = 0.0;
     for (const auto& corner : corners) {
         const Vector3d c = corner - centre;
-        const double along = c.dot(forward); // a corner nearer the eye needs more distance
-        distance = std::max({distance, std::abs(c.dot(right)) / tan_x - along,
-                             std::abs(c.dot(up)) / tan_y - along});
+        const double along = -c.dot(a.to_eye); // a corner nearer the eye needs more distance
+        distance = std::max({distance, std::abs(c.dot(a.right)) / tan_x - along,
+                             std::abs(c.dot(a.up)) / tan_y - along});
     }
-    return centre + to_eye * distance;
+    return centre + a.to_eye * distance;
+}
+
+// Without perspective, the half-height that holds every corner inside the margin, the
+// target at the picture's centre.
+double fitted_half_height(const Matrix4d& view, const std::array<Vector3d, 8>& corners,
+                          double aspect, double margin) {
+    double half = 0.0;
+    for (const auto& corner : corners) {
+        const Vector4d c = view * corner.homogeneous();
+        half = std::max({half, std::abs(c.y()), std::abs(c.x()) / aspect});
+    }
+    return half / (1.0 - margin);
 }
 
 } // namespace
@@ -97,13 +127,25 @@ Camera oblique_camera() {
     return Camera{};
 }
 
+Camera side_ortho_camera() {
+    Camera camera;
+    camera.azimuth_degrees = -90.0;
+    camera.elevation_degrees = 0.0;
+    camera.orthographic = true;
+    return camera;
+}
+
 View make_view(const Camera& camera, const Container& container, int width, int height) {
     const double aspect = static_cast<double>(width) / height;
     const double top = camera.top > 0.0 ? camera.top : container.height;
     const auto corners = box_corners(Vector3d::Zero(), {container.length(), container.depth, top});
     const Vector3d centre(0.5 * container.length(), 0.5 * container.depth, 0.5 * top);
-    const Vector3d eye =
-        camera.look_at ? vec(camera.eye) : fitted_eye(camera, corners, centre, aspect);
+    // An orthographic eye stands a box diagonal away: any distance outside the box frames
+    // the same picture.
+    const double diagonal = Vector3d(container.length(), container.depth, container.height).norm();
+    const Vector3d eye = camera.look_at        ? vec(camera.eye)
+                         : camera.orthographic ? centre + preset_axes(camera).to_eye * diagonal
+                                               : fitted_eye(camera, corners, centre, aspect);
     const Vector3d target = camera.look_at ? vec(camera.target) : centre;
 
     const Matrix4d view = look_at(eye, target);
@@ -123,8 +165,13 @@ View make_view(const Camera& camera, const Container& container, int width, int 
 
     View out;
     out.view = to_array(view);
-    out.projection =
-        to_array(perspective(radians(camera.fov_y_degrees), aspect, nearest, farthest));
+    if (camera.orthographic) {
+        out.ortho_half_height = fitted_half_height(view, corners, aspect, camera.margin);
+        out.projection = to_array(orthographic(out.ortho_half_height, aspect, nearest, farthest));
+    } else {
+        out.projection =
+            to_array(perspective(radians(camera.fov_y_degrees), aspect, nearest, farthest));
+    }
     out.eye = {eye.x(), eye.y(), eye.z()};
     out.fov_y_degrees = camera.fov_y_degrees;
     out.width = width;
@@ -140,6 +187,7 @@ std::array<double, 2> project_to_pixel(const View& view, const Vec3& point) {
 }
 
 double projected_radius(const View& view, const Vec3& centre, double radius) {
+    if (view.ortho_half_height > 0.0) return radius * 0.5 * view.height / view.ortho_half_height;
     const double distance = (vec(centre) - vec(view.eye)).norm();
     const double focal = 0.5 * view.height / std::tan(0.5 * radians(view.fov_y_degrees));
     return focal * std::tan(std::asin(std::min(1.0, radius / distance)));

@@ -70,12 +70,18 @@ void draw_colour_bar(const CairoCanvas& canvas, std::array<double, 2> range, con
 
 } // namespace
 
-void draw_key(Image& image, const FrameView& frame, const RenderOptions& options,
-              std::array<double, 2> scale) {
+std::array<int, 2> key_size(const RenderOptions& options) {
     const KeyLayout k(options.height);
+    return {static_cast<int>(k.margin + 9 * k.text), static_cast<int>(k.margin + 11 * k.text)};
+}
+
+void draw_key(Image& image, const FrameView& frame, const RenderOptions& options,
+              std::array<double, 2> scale, int x0) {
+    const KeyLayout k(options.height);
+    const auto [width, height] = key_size(options);
     // The key's corner only: the rest of the picture stays as OpenGL drew it.
-    const CairoCanvas canvas(image, 0, 0, static_cast<int>(k.margin + 9 * k.text),
-                             static_cast<int>(k.margin + 11 * k.text));
+    const CairoCanvas canvas(image, x0, 0, width, height);
+    cairo_translate(canvas.cr(), x0, 0);
     if (options.colours.by == ColourBy::Species)
         draw_species(canvas, frame, options.colours, k);
     else

@@ -8,8 +8,11 @@
 
 namespace granclock::render::detail {
 
-// `scale`: the values the renderer put at the ends of the colour scale (speed or height).
+// `scale`: the values the renderer put at the ends of the colour scale (speed or height);
+// `x0`: the key's left edge (a strip's key column starts at 0, a panel's key too).
 void draw_key(Image& image, const FrameView& frame, const RenderOptions& options,
-              std::array<double, 2> scale);
+              std::array<double, 2> scale, int x0 = 0);
+// The width and height of the region the key draws in, for a picture of options.height.
+std::array<int, 2> key_size(const RenderOptions& options);
 
 } // namespace granclock::render::detail

@@ -1,5 +1,6 @@
 #include "granclock/render_scene.hpp"
 
+#include "granclock/errors.hpp"
 #include "granclock/png.hpp"
 
 #include <algorithm>
@@ -54,9 +55,21 @@ Camera read_camera(SceneReader& reader) {
     return camera;
 }
 
+// "transparent" or a colour: alpha 0 behind the box, for figures laid over others.
+void background_key(SceneReader& reader, Colours& c) {
+    const std::string key = "colours.background";
+    c.transparent_background = reader.has(key) && reader.text(key, "") == "transparent";
+    if (c.transparent_background) return;
+    try {
+        c.background = colour_key(reader, key, c.background);
+    } catch (const InputError&) {
+        throw reader.error(key, "expected #rrggbb or \"transparent\"");
+    }
+}
+
 Colours read_colours(SceneReader& reader) {
     Colours c;
-    c.background = colour_key(reader, "colours.background", c.background);
+    background_key(reader, c);
     c.small = colour_key(reader, "colours.small", c.small);
     c.large = colour_key(reader, "colours.large", c.large);
     c.edges = colour_key(reader, "colours.edges", c.edges);
@@ -101,6 +114,12 @@ RenderOptions read_render_options(SceneReader& reader) {
     options.samples = static_cast<int>(reader.integer("stills.samples", options.samples, 1, 16));
     if (std::popcount(static_cast<unsigned>(options.samples)) != 1)
         throw reader.error("stills.samples", "expected 1, 2, 4, 8 or 16");
+    options.dpi = reader.number("stills.dpi", options.dpi, {0.0, 1e5});
+    options.label = reader.text("stills.label", options.label);
+    if (reader.has("stills.time_stamp"))
+        options.time_stamp = reader.boolean("stills.time_stamp", false);
+    else
+        reader.boolean("stills.time_stamp", false); // marks the key as known
     return options;
 }
 
@@ -120,8 +139,13 @@ std::string Stills::path_for(const std::string& scene_name, double time) const {
 }
 
 void write_still(Renderer& renderer, const FrameView& frame, const RenderOptions& options,
-                 const std::string& path) {
-    write_png(renderer.draw(frame, options), path);
+                 const std::string& path, std::optional<double> time) {
+    Image image = renderer.draw(frame, options);
+    // Without a time, only the label: the stamp needs the frame's time.
+    RenderOptions label = options;
+    if (!time) label.time_stamp = false;
+    draw_still_label(image, options, panel_label(label, 0, time.value_or(0.0)));
+    write_png(image, path, options.dpi);
 }
 
 void write_still(const FrameView& frame, const RenderOptions& options, const std::string& path) {

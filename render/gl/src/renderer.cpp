@@ -197,6 +197,16 @@ View shifted(View view, double dx, double dy, int width, int height) {
     return view;
 }
 
+// Premultiplied RGBA (what OpenGL leaves over a transparent clear) to straight RGBA.
+void unpremultiply(Image& image) {
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+        const unsigned a = image.rgba[i + 3];
+        for (std::size_t c = 0; c < 3; ++c)
+            image.rgba[i + c] = static_cast<std::uint8_t>(
+                a == 0 ? 0 : std::min(255u, (image.rgba[i + c] * 255u + a / 2) / a));
+    }
+}
+
 // downsample() into `out`, which keeps its storage when it already has the size.
 void average_blocks(const Image& image, int factor, Image& out) {
     if (factor < 1 || image.width % factor != 0 || image.height % factor != 0)
@@ -240,6 +250,7 @@ struct Renderer::Impl {
     std::vector<float> spheres, lines, flats; // per-frame records, reused
     Image pass;                               // one pass of several (2, 8, 16 samples)
     std::vector<std::uint16_t> sums;          // the passes added up
+    std::array<double, 2> scale{0.0, 0.0};    // the last frame's colour scale
 
     const Functions& gl() const { return context->gl(); }
     void create();
@@ -385,7 +396,12 @@ void Renderer::Impl::render(const View& view, const RenderOptions& options) {
 
     g.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo);
     g.Viewport(0, 0, options.width, options.height);
-    g.ClearColor(colours.background.r, colours.background.g, colours.background.b, 1.0f);
+    // Transparent: cleared to zero, so that what is drawn over it (blended, resolved)
+    // comes out premultiplied; draw() turns it into straight alpha.
+    if (colours.transparent_background)
+        g.ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    else
+        g.ClearColor(colours.background.r, colours.background.g, colours.background.b, 1.0f);
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LEQUAL);
     g.DepthMask(GL_TRUE);
@@ -406,6 +422,8 @@ void Renderer::Impl::render(const View& view, const RenderOptions& options) {
                            view_f.data());
         g.UniformMatrix4fv(g.GetUniformLocation(sphere_program, "projection"), 1, GL_FALSE,
                            projection_f.data());
+        g.Uniform1i(g.GetUniformLocation(sphere_program, "orthographic"),
+                    view.ortho_half_height > 0.0 ? 1 : 0);
         // A key light above, left of and in front of the viewer, in eye space.
         const Eigen::Vector3f light = Eigen::Vector3f(-0.45f, 0.6f, 0.66f).normalized();
         g.Uniform3f(g.GetUniformLocation(sphere_program, "light"), light.x(), light.y(), light.z());
@@ -426,7 +444,8 @@ void Renderer::Impl::render(const View& view, const RenderOptions& options) {
 
     // Then the translucent divider, tinting what lies behind it, without writing depth.
     g.Enable(GL_BLEND);
-    g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    // Alpha "over" too: the divider stays visible on a transparent background.
+    g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     g.DepthMask(GL_FALSE);
     g.UseProgram(flat_program);
     g.BindVertexArray(flat_vao);
@@ -537,7 +556,13 @@ void Renderer::draw(const FrameView& frame, const RenderOptions& options, Image&
     } else {
         r.render_passes(view, options, sampling, out);
     }
+    r.scale = scale;
+    if (options.colours.transparent_background) unpremultiply(out);
     if (options.colours.key) detail::draw_key(out, frame, options, scale);
+}
+
+std::array<double, 2> Renderer::colour_scale() const {
+    return impl_->scale;
 }
 
 Image Renderer::draw(const FrameView& frame, const RenderOptions& options) {

@@ -7,11 +7,13 @@ namespace granclock::render::shaders {
 // sphere's nearest point and just large enough to cover its outline; the fragment
 // shader casts the eye ray at the sphere, discards misses and writes the true depth.
 // "sample in" makes multisampling shade each sample, so outlines are anti-aliased.
+// Orthographic: the rays run along -z from the eye plane, the quad faces them.
 inline constexpr const char* sphere_vertex = R"(#version 450 core
 layout(location = 0) in vec4 centre_radius;
 layout(location = 1) in vec3 colour;
 uniform mat4 view;
 uniform mat4 projection;
+uniform bool orthographic;
 sample out vec3 v_point;
 flat out vec3 v_centre;
 flat out float v_radius;
@@ -27,6 +29,7 @@ void main() {
     float plane = d - r;
     float half_size = plane * r / sqrt(max(d * d - r * r, 1e-12));
     vec3 p = f * plane + (corner.x * side + corner.y * up) * half_size;
+    if (orthographic) p = c + vec3(corner * r, r);
     v_point = p;
     v_centre = c;
     v_radius = r;
@@ -42,15 +45,18 @@ flat in float v_radius;
 flat in vec3 v_colour;
 uniform mat4 projection;
 uniform vec3 light;
+uniform bool orthographic;
 layout(depth_greater) out float gl_FragDepth;
 out vec4 colour;
 void main() {
-    vec3 ray = normalize(v_point);
-    float along = dot(ray, v_centre);
-    vec3 miss = v_centre - along * ray;
+    vec3 origin = orthographic ? vec3(v_point.xy, 0.0) : vec3(0.0);
+    vec3 ray = orthographic ? vec3(0.0, 0.0, -1.0) : normalize(v_point);
+    vec3 centre = v_centre - origin;
+    float along = dot(ray, centre);
+    vec3 miss = centre - along * ray;
     float q = v_radius * v_radius - dot(miss, miss);
     if (q < 0.0) discard;
-    vec3 hit = ray * (along - sqrt(q));
+    vec3 hit = origin + ray * (along - sqrt(q));
     vec3 n = (hit - v_centre) / v_radius;
     vec4 clip = projection * vec4(hit, 1.0);
     gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;

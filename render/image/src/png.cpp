@@ -4,8 +4,13 @@
 #include "granclock/errors.hpp"
 
 #include <png.h>
+#include <zlib.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 // libpng's simplified API (png_image, libpng >= 1.6) does the format conversion and
 // keeps its setjmp error handling inside libpng, away from C++ frames.
@@ -27,15 +32,57 @@ Image read_png(const std::string& path) {
     return image;
 }
 
-void write_png(const Image& image, const std::string& path) {
+namespace {
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (const int shift : {24, 16, 8, 0})
+        out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+// The pHYs chunk (pixels per metre on both axes), which the simplified API cannot
+// write: inserted after IHDR, which comes first and is 25 bytes after the 8-byte
+// signature.
+void insert_resolution(std::vector<std::uint8_t>& png, double dpi) {
+    const auto per_metre = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
+    std::vector<std::uint8_t> chunk;
+    put_u32(chunk, 9);
+    for (const char c : {'p', 'H', 'Y', 's'})
+        chunk.push_back(static_cast<std::uint8_t>(c));
+    put_u32(chunk, per_metre);
+    put_u32(chunk, per_metre);
+    chunk.push_back(1); // the unit: metre
+    put_u32(chunk, static_cast<std::uint32_t>(crc32(0, chunk.data() + 4, 13)));
+    png.insert(png.begin() + 33, chunk.begin(), chunk.end());
+}
+
+std::vector<std::uint8_t> encode(const Image& image, const std::string& path) {
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    png.width = static_cast<png_uint_32>(image.width);
+    png.height = static_cast<png_uint_32>(image.height);
+    png.format = PNG_FORMAT_RGBA;
+    png_alloc_size_t size = 0;
+    if (png_image_write_get_memory_size(png, size, 0, image.rgba.data(), 0, nullptr)) {
+        std::vector<std::uint8_t> bytes(size);
+        if (png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgba.data(), 0,
+                                      nullptr)) {
+            bytes.resize(size);
+            return bytes;
+        }
+    }
+    throw RunError(path + ": cannot write PNG (" + png.message + ")");
+}
+
+} // namespace
+
+void write_png(const Image& image, const std::string& path, double dpi) {
+    std::vector<std::uint8_t> bytes = encode(image, path);
+    if (dpi > 0) insert_resolution(bytes, dpi);
     write_atomically(path, [&](const std::string& partial) {
-        png_image png{};
-        png.version = PNG_IMAGE_VERSION;
-        png.width = static_cast<png_uint_32>(image.width);
-        png.height = static_cast<png_uint_32>(image.height);
-        png.format = PNG_FORMAT_RGBA;
-        if (!png_image_write_to_file(&png, partial.c_str(), 0, image.rgba.data(), 0, nullptr))
-            throw RunError(partial + ": cannot write PNG (" + png.message + ")");
+        std::ofstream file(partial, std::ios::binary);
+        file.write(reinterpret_cast<const char*>(bytes.data()),
+                   static_cast<std::streamsize>(bytes.size()));
+        if (!file.flush()) throw RunError(partial + ": cannot write PNG");
     });
 }
 

@@ -6,6 +6,7 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -25,6 +26,27 @@ void CountSeries::append_counts(double t, std::array<int, 2> left, std::array<in
     const int n1 = left[0] + right[0], n2 = left[1] + right[1];
     append_fractions(
         t, {share(left[0], n1), share(right[0], n1), share(left[1], n2), share(right[1], n2)});
+}
+
+CountSeries moving_average(const CountSeries& series, double window) {
+    CountSeries out;
+    out.time = series.time;
+    const auto& t = series.time;
+    for (int k = 0; k < kPopulationCount; ++k) {
+        // Running sums: each window's mean from two differences, O(n) for any window.
+        std::vector<double> sum(t.size() + 1, 0.0);
+        for (std::size_t i = 0; i < t.size(); ++i)
+            sum[i + 1] = sum[i] + series.n[k][i];
+        std::size_t low = 0, high = 0;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            while (t[low] < t[i] - 0.5 * window)
+                ++low;
+            while (high < t.size() && t[high] <= t[i] + 0.5 * window)
+                ++high;
+            out.n[k].push_back((sum[high] - sum[low]) / static_cast<double>(high - low));
+        }
+    }
+    return out;
 }
 
 struct PlotCanvas::Impl {
@@ -201,6 +223,22 @@ void save_count_plot(const std::string& path, const CountSeries& series,
             plot::draw_count_plot(cr, text, style, area, series, options);
         });
 }
+std::vector<DataToDevice> save_count_plots(const std::string& path,
+                                           const std::vector<CountPanel>& panels, FigureSize size) {
+    std::vector<DataToDevice> maps;
+    plot::save_figure(
+        path, size, [&](cairo_t* cr, plot::TextPainter& text, const plot::Style& style, Rect area) {
+            const double share =
+                area.height / static_cast<double>(std::max<std::size_t>(1, panels.size()));
+            for (std::size_t k = 0; k < panels.size(); ++k)
+                maps.push_back(plot::draw_count_plot(
+                    cr, text, style,
+                    {area.x, area.y + share * static_cast<double>(k), area.width, share},
+                    panels[k].series, panels[k].options));
+        });
+    return maps;
+}
+
 void save_orbit(const std::string& path, const CountSeries& series, const OrbitPlotOptions& options,
                 FigureSize size) {
     plot::save_figure(path, size,

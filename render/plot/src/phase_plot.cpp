@@ -30,19 +30,31 @@ struct StateStyle {
     double r, g, b;
 };
 
-// One marker a state, as in the paper's Fig. 5; the colours tell them apart on screen,
-// the shapes in print.
+// Okabe and Ito's palette, told apart with every common colour-vision deficiency.
+constexpr double kOrange[] = {0.902, 0.624, 0.0}, kSkyBlue[] = {0.337, 0.706, 0.914},
+                 kGreen[] = {0.0, 0.620, 0.451}, kYellow[] = {0.941, 0.894, 0.259},
+                 kBlue[] = {0.0, 0.447, 0.698}, kVermillion[] = {0.835, 0.369, 0.0},
+                 kPurple[] = {0.800, 0.475, 0.655}, kBlack[] = {0.0, 0.0, 0.0};
+const double* const kPalette[] = {kBlue,   kVermillion, kGreen,  kOrange,
+                                  kPurple, kSkyBlue,    kYellow, kBlack};
+
+StateStyle state_style(const char* state, Shape shape, const double* rgb) {
+    return {state, shape, rgb[0], rgb[1], rgb[2]};
+}
+
+// One marker a state, as in the paper's Fig. 5; the colours (Okabe-Ito) tell them
+// apart on screen, the shapes in print and for any eye.
 const std::vector<StateStyle>& state_styles() {
     static const std::vector<StateStyle> styles{
-        {"OSC", Shape::Disc, 0.85, 0.1, 0.1},
-        {"d-OSC", Shape::Triangle, 0.95, 0.55, 0.0},
-        {"s-HOM", Shape::Square, 0.1, 0.35, 0.85},
-        {"ASC", Shape::Cross, 0.1, 0.55, 0.2},
-        {"segregated", Shape::OpenSquare, 0.55, 0.2, 0.7},
-        {"HOM", Shape::Ring, 0.15, 0.15, 0.15},
-        {"no exchange", Shape::Dot, 0.4, 0.4, 0.4},
-        {"OSC-like", Shape::OpenDisc, 0.85, 0.1, 0.1},
-        {"d-OSC-like", Shape::OpenTriangle, 0.95, 0.55, 0.0},
+        state_style("OSC", Shape::Disc, kVermillion),
+        state_style("d-OSC", Shape::Triangle, kOrange),
+        state_style("s-HOM", Shape::Square, kBlue),
+        state_style("ASC", Shape::Cross, kGreen),
+        state_style("segregated", Shape::OpenSquare, kPurple),
+        state_style("HOM", Shape::Ring, kBlack),
+        state_style("no exchange", Shape::Dot, kSkyBlue),
+        state_style("OSC-like", Shape::OpenDisc, kVermillion),
+        state_style("d-OSC-like", Shape::OpenTriangle, kOrange),
         {"undetermined", Shape::Diamond, 0.6, 0.6, 0.6}};
     return styles;
 }
@@ -135,13 +147,14 @@ struct Bounds {
     }
 };
 
-void draw_state_map(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
-                    const StateMap& map) {
+DataToDevice draw_state_map(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
+                            const StateMap& map) {
     Bounds bounds;
     for (const auto& m : map.marks)
         bounds.add(m.at);
     AxesSpec spec = bounds.axes(0.08, false);
     spec.x_label = map.x_label, spec.y_label = map.y_label, spec.title = map.title;
+    if (!map.line_label.empty()) spec.top_reserve = 1.2 * text.size("0").y;
     const DataToDevice to_device = draw_axes(cr, text, style, outer, spec);
     cairo_save(cr);
     clip_to(cr, to_device.area);
@@ -156,9 +169,9 @@ void draw_state_map(cairo_t* cr, TextPainter& text, const Style& style, Rect out
     for (const auto& m : map.marks)
         draw_mark(cr, style, to_device(m.at.x, m.at.y), m.state, m.agreement);
     cairo_restore(cr);
-    if (!map.line_label.empty()) { // legend of the line, inside the top left corner
+    if (!map.line_label.empty()) { // legend of the line, above the axes: off the data
         const Rect& a = to_device.area;
-        const double y = a.y + style.font_size;
+        const double y = a.y - 0.75 * text.size("0").y;
         cairo_set_dash(cr, dashed, 2, 0);
         set_gray(cr, 0);
         cairo_move_to(cr, a.x + 0.5 * style.font_size, y);
@@ -167,15 +180,45 @@ void draw_state_map(cairo_t* cr, TextPainter& text, const Style& style, Rect out
         cairo_set_dash(cr, nullptr, 0, 0);
         text.draw(map.line_label, a.x + 3 * style.font_size, y, Anchor::MiddleLeft);
     }
+    return to_device;
 }
 
-void curve_colour(cairo_t* cr, std::size_t k, std::size_t count) {
-    const double shade = count > 1 ? static_cast<double>(k) / static_cast<double>(count - 1) : 0;
-    cairo_set_source_rgb(cr, 0.1 + 0.8 * shade, 0.2, 0.9 - 0.8 * shade); // blue to red
+void curve_colour(cairo_t* cr, std::size_t k) {
+    const double* rgb = kPalette[k % std::size(kPalette)];
+    cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+}
+
+// Each curve's marker and label, in a column from (x, top) or up from (x, bottom).
+void draw_curve_legend(cairo_t* cr, TextPainter& text, const Style& style, const PeriodPlot& plot,
+                       double x, double top, double bottom, Anchor anchor) {
+    const std::size_t rows = plot.curves.size();
+    for (std::size_t k = 0; k < rows; ++k) {
+        curve_colour(cr, k);
+        const auto from_top = static_cast<double>(plot.legend_below ? rows - 1 - k : k);
+        const double offset = (1.0 + 1.3 * from_top) * style.font_size;
+        const double y = plot.legend_below ? bottom - offset : top + offset;
+        cairo_new_path(cr);
+        cairo_arc(cr, x, y, style.font_size * 0.25, 0, 2 * M_PI);
+        cairo_fill(cr);
+        const double gap = (anchor == Anchor::MiddleLeft ? 0.6 : -0.6) * style.font_size;
+        text.draw(plot.curves[k].label, x + gap, y, anchor);
+    }
+}
+
+double widest_label(TextPainter& text, const PeriodPlot& plot) {
+    double widest = 0;
+    for (const auto& c : plot.curves)
+        widest = std::max(widest, text.size(c.label).x);
+    return widest;
 }
 
 DataToDevice draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
                               const PeriodPlot& plot) {
+    // Beside: the axes give up a column on the right for the legend.
+    const double column = plot.legend_beside && !plot.curves.empty()
+                              ? widest_label(text, plot) + 1.6 * style.font_size
+                              : 0.0;
+    outer.width -= column;
     Bounds bounds;
     for (const auto& c : plot.curves)
         for (std::size_t i = 0; i < c.points.size(); ++i) {
@@ -193,7 +236,7 @@ DataToDevice draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style
     cairo_set_line_width(cr, style.line_width * 1.2);
     for (std::size_t k = 0; k < plot.curves.size(); ++k) {
         const PeriodCurve& c = plot.curves[k];
-        curve_colour(cr, k, plot.curves.size());
+        curve_colour(cr, k);
         stroke_polyline(cr, map, c.points);
         for (std::size_t i = 0; i < c.points.size(); ++i) {
             const Point p = map(c.points[i].x, c.points[i].y);
@@ -213,18 +256,13 @@ DataToDevice draw_period_plot(cairo_t* cr, TextPainter& text, const Style& style
         }
     }
     cairo_restore(cr);
-    const std::size_t rows = plot.curves.size();
-    for (std::size_t k = 0; k < rows; ++k) { // legend, top right or bottom right
-        curve_colour(cr, k, rows);
-        const auto from_top = static_cast<double>(plot.legend_below ? rows - 1 - k : k);
-        const double offset = (1.0 + 1.3 * from_top) * style.font_size;
-        const double y =
-            plot.legend_below ? map.area.y + map.area.height - offset : map.area.y + offset;
-        const double x = map.area.x + map.area.width - 0.5 * style.font_size;
-        cairo_arc(cr, x, y, style.font_size * 0.25, 0, 2 * M_PI);
-        cairo_fill(cr);
-        text.draw(plot.curves[k].label, x - 0.6 * style.font_size, y, Anchor::MiddleRight);
-    }
+    const double right = map.area.x + map.area.width;
+    if (column > 0)
+        draw_curve_legend(cr, text, style, plot, right + 0.8 * style.font_size, map.area.y,
+                          map.area.y + map.area.height, Anchor::MiddleLeft);
+    else
+        draw_curve_legend(cr, text, style, plot, right - 0.5 * style.font_size, map.area.y,
+                          map.area.y + map.area.height, Anchor::MiddleRight);
     return map;
 }
 
@@ -264,6 +302,22 @@ void save_phase_figure(const std::string& path, const PhaseFigure& figure, Figur
             draw_period_plot(cr, text, style, {page.x, top + h, w, h}, figure.simulation_period);
             draw_period_plot(cr, text, style, {page.x + w, top + h, w, h}, figure.model_period);
         });
+}
+
+SweepLineMaps save_sweep_line_figure(const std::string& path, const SweepLineFigure& figure,
+                                     FigureSize size) {
+    SweepLineMaps maps;
+    plot::save_figure(
+        path, size, [&](cairo_t* cr, TextPainter& text, const Style& style, Rect page) {
+            const double legend = 2.2 * style.font_size;
+            draw_state_legend(cr, text, style, {page.x, page.y, page.width, legend});
+            const double h = 0.5 * (page.height - legend), top = page.y + legend;
+            maps.states =
+                draw_state_map(cr, text, style, {page.x, top, page.width, h}, figure.states);
+            maps.periods =
+                draw_period_plot(cr, text, style, {page.x, top + h, page.width, h}, figure.periods);
+        });
+    return maps;
 }
 
 DataToDevice save_curve_plot(const std::string& path, const PeriodPlot& plot, FigureSize size) {

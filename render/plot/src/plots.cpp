@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace granclock::plot {
 namespace {
@@ -155,9 +156,31 @@ DataToDevice draw_count_plot(cairo_t* cr, TextPainter& text, const Style& style,
     return map;
 }
 
+namespace {
+
+// What the orbit's line and dot are, above the axes: "moving average over 600 (r1/g)^1/2".
+std::string orbit_caption(const OrbitPlotOptions& options) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "line: moving average over %.3g (<i>r</i><sub>1</sub>/<i>g</i>)<sup>1/2</sup>%s",
+                  options.smoothing, options.mark_last_point ? "; dot: the last state" : "");
+    return text;
+}
+
+} // namespace
+
 DataToDevice draw_orbit(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
-                        const CountSeries& series, const OrbitPlotOptions& options) {
-    const DataToDevice map = draw_axes(cr, text, style, outer, fraction_plane(options.title));
+                        const CountSeries& raw, const OrbitPlotOptions& options) {
+    AxesSpec spec = fraction_plane(options.title);
+    const bool smoothed = options.smoothing > 0;
+    if (smoothed) spec.top_reserve = text.size("0").y * 1.2;
+    const DataToDevice map = draw_axes(cr, text, style, outer, spec);
+    if (smoothed) {
+        set_gray(cr, 0);
+        text.draw(orbit_caption(options), map.area.x, map.area.y - 0.75 * text.size("0").y,
+                  Anchor::MiddleLeft);
+    }
+    const CountSeries series = smoothed ? moving_average(raw, options.smoothing) : raw;
     cairo_save(cr);
     clip_to(cr, map.area);
     set_gray(cr, 0.1);

@@ -21,6 +21,9 @@ struct Camera {
     double fov_y_degrees = 30.0;
     double top = 0.0;     // frame the box from z = 0 up to this height; 0: the container's height
     double margin = 0.04; // free border, as a fraction of the half-width and half-height
+    // Parallel rays (no perspective): for measurements on the picture, such as the hole
+    // seen face-on; the fitted eye then only needs to stand outside the box.
+    bool orthographic = false;
     // With look_at, eye and target are used as given (azimuth, elevation, top unused).
     bool look_at = false;
     Vec3 eye{50.0, -200.0, 60.0};
@@ -28,14 +31,17 @@ struct Camera {
 };
 
 // The paper's two views: front (both compartments side by side, divider edge-on) and
-// oblique (the default: the hole in the divider visible).
+// oblique (the default: the hole in the divider visible); and side-ortho, from x < 0
+// along +x without perspective: the divider face-on with the hole in its true shape.
 Camera front_camera();
 Camera oblique_camera();
+Camera side_ortho_camera();
 // The presets by name (scene key camera.preset, `render --camera`); the first is the default.
 using CameraPreset = std::pair<std::string_view, Camera (*)()>;
-inline constexpr std::array<CameraPreset, 2> kCameraPresets{{
+inline constexpr std::array<CameraPreset, 3> kCameraPresets{{
     {"oblique", oblique_camera},
     {"front", front_camera},
+    {"side-ortho", side_ortho_camera},
 }};
 
 // The matrices of a camera for one picture size, column-major as OpenGL takes them.
@@ -44,6 +50,7 @@ struct View {
     std::array<double, 16> projection{}; // eye space -> clip space
     Vec3 eye{};
     double fov_y_degrees = 30.0;
+    double ortho_half_height = 0.0; // world units from the centre to the top edge; 0: perspective
     int width = 0;
     int height = 0;
 };

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -40,6 +41,8 @@ inline constexpr std::array<ColourByName, 3> kColourByNames{{
 
 struct Colours {
     Rgb background{0.94f, 0.95f, 0.97f};
+    // colours.background = "transparent": alpha 0 behind the box (straight RGBA out).
+    bool transparent_background = false;
     Rgb small{0.04f, 0.04f, 0.04f}; // Fig. 1: small beads black
     Rgb large{0.96f, 0.96f, 0.96f}; // and large beads white
     Rgb edges{0.10f, 0.12f, 0.16f};
@@ -51,7 +54,8 @@ struct Colours {
     // frame's own range (fine for stills; movies should fix it to avoid flicker).
     std::array<double, 2> range{0.0, 0.0};
     // A key in the top left corner: the species with their radii, or a colour bar with
-    // the values of its ends when colouring by speed or height.
+    // the values of its ends when colouring by speed or height. A strip puts it in a
+    // column of its own left of the panels, clear of every box.
     bool key = true;
 };
 
@@ -65,6 +69,12 @@ struct RenderOptions {
     Camera camera;
     Colours colours;
     double edge_width = 0.0; // container edges in pixels; 0: height / 500, at least 1.5
+    double dpi = 0.0;        // resolution stored in still files (PNG pHYs, PDF page); 0: none
+    // A still's or a strip panel's label: "#" becomes the panel's number in a strip
+    // (empty: "(b#)", as Fig. 1(b); a still: no label).
+    std::string label;
+    // " t = T" after the label: unset, on strips and off on stills.
+    std::optional<bool> time_stamp;
 };
 
 // One frame as the renderer sees it; the spans are only read during draw().
@@ -102,6 +112,9 @@ class Renderer {
     void draw(const FrameView& frame, const RenderOptions& options, Image& out);
     Image draw(const FrameView& frame, const RenderOptions& options);
 
+    // The values at the ends of the colour scale of the last frame drawn (speed, height).
+    std::array<double, 2> colour_scale() const;
+
     bool has_context() const;        // false until the first draw
     std::string gl_renderer() const; // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"; empty before
 
@@ -115,9 +128,17 @@ class Renderer {
 Image downsample(const Image& image, int factor);
 
 // Panels side by side with a label under each, e.g. "(b1)".."(b5)" as in Fig. 1(b).
-// Each panel is options.width x options.height; the label band adds height / 8.
+// Each panel is options.width x options.height; the label band adds height / 8, the
+// key (colours.key) a column of strip_key_width(options) on the left.
 Image draw_strip(Renderer& renderer, std::span<const FrameView> frames,
                  const RenderOptions& options, const std::vector<std::string>& labels);
+int strip_key_width(const RenderOptions& options);
+
+// The label of panel `number` (1-based; 0: a still) at `time`, from options.label and
+// options.time_stamp, e.g. "(b2) t = 1200".
+std::string panel_label(const RenderOptions& options, int number, double time);
+// A still's label in its bottom left corner (nothing for an empty text).
+void draw_still_label(Image& image, const RenderOptions& options, const std::string& text);
 
 // Writes text onto an image (Pango, sans serif), centred at (x, y) in pixels.
 void draw_label(Image& image, const std::string& text, double x, double y, double size_px,

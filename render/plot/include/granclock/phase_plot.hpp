@@ -36,14 +36,27 @@ struct PeriodCurve {
 struct PeriodPlot {
     std::vector<PeriodCurve> curves;
     std::string x_label, y_label, title;
-    bool y_from_zero = true;   // false: the y axis spans the data alone
-    bool legend_below = false; // the legend in the bottom right corner, not the top right
+    bool y_from_zero = true;    // false: the y axis spans the data alone
+    bool legend_below = false;  // the legend in the bottom right corner, not the top right
+    bool legend_beside = false; // the legend in a column right of the axes, off the data
 };
 
 struct PhaseFigure {
     StateMap simulation, model;
     PeriodPlot simulation_period, model_period;
 };
+
+// A sweep over one parameter: above, each grid point's majority state as its marker at
+// (parameter, agreement); below, the periods with their errors against the parameter.
+struct SweepLineFigure {
+    StateMap states;
+    PeriodPlot periods;
+};
+struct SweepLineMaps {
+    DataToDevice states, periods; // where data go in each panel, in the file's units
+};
+SweepLineMaps save_sweep_line_figure(const std::string& path, const SweepLineFigure& figure,
+                                     FigureSize size = {612, 432});
 
 // The states a marker can show, in legend order.
 const std::vector<std::string>& state_names();

@@ -68,8 +68,15 @@ struct CountPlotOptions {
 
 struct OrbitPlotOptions {
     bool mark_last_point = true; // the current state, in movies
+    // Moving average over this many time units (0: the raw samples), said in a caption
+    // above the axes (with the last point's dot, when marked): integer counts make the
+    // raw orbit a staircase.
+    double smoothing = 0;
     std::string title;
 };
+
+// Each sample replaced by the mean of the samples within window / 2 of its time.
+CountSeries moving_average(const CountSeries& series, double window);
 
 // Fig. 3: a direction field with both nullclines and a few trajectories, in the
 // n_{1r}-n_{2r} plane. The flux model fills it; all coordinates are fractions in [0, 1].
@@ -138,6 +145,15 @@ struct FigureSize {
 };
 void save_count_plot(const std::string& path, const CountSeries& series,
                      const CountPlotOptions& options = {}, FigureSize size = {});
+// Count plots stacked on one page, each a share of its height (the paper's Fig. 2: the
+// simulation above, the flux model below). Returns where data go in each.
+struct CountPanel {
+    CountSeries series;
+    CountPlotOptions options;
+};
+std::vector<DataToDevice> save_count_plots(const std::string& path,
+                                           const std::vector<CountPanel>& panels,
+                                           FigureSize size = {360, 432});
 void save_orbit(const std::string& path, const CountSeries& series,
                 const OrbitPlotOptions& options = {}, FigureSize size = {252, 252});
 void save_flow_plot(const std::string& path, const FlowPlot& diagram, FigureSize size = {252, 252});
