@@ -25,3 +25,11 @@ granclock_add_test(slurm_tests
   PROPERTIES FIXTURES_REQUIRED slurm ENVIRONMENT SLURM_CONF=${slurm_dir}/slurm.conf)
 target_compile_definitions(slurm_tests PRIVATE GRANCLOCK_EXE="$<TARGET_FILE:granclock>")
 add_dependencies(slurm_tests granclock)
+
+# media/ against what the program draws today (bench/make-media.sh makes them again).
+granclock_add_test(media_tests
+  SOURCES test_committed_media.cpp cli_support.cpp
+  LIBS granclock_png granclock_render
+  LABELS media)
+target_compile_definitions(media_tests PRIVATE GRANCLOCK_EXE="$<TARGET_FILE:granclock>")
+add_dependencies(media_tests granclock)

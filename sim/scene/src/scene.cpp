@@ -193,7 +193,7 @@ Limits read_limits(SceneReader& r) {
     return l;
 }
 
-// The name becomes file names (out/<name>.h5, media/<name>.mp4): one plain file name.
+// The name becomes file names (out/<name>.h5, out/<name>.mp4): one plain file name.
 std::string read_name(SceneReader& r, const std::string& fallback) {
     const std::string name = r.text("name", fallback);
     const bool plain = !name.empty() && name.front() != '.' &&
