@@ -6,5 +6,5 @@ add_library(granclock_plot src/axes.cpp src/plots.cpp src/canvas.cpp src/phase_p
                            src/loglog_plot.cpp)
 target_include_directories(granclock_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granclock_plot PUBLIC granclock_image granclock_system
-                                     PRIVATE granclock_files PkgConfig::CAIRO_PANGO)
+                                     PRIVATE granclock_files granclock_png PkgConfig::CAIRO_PANGO)
 granclock_warnings(granclock_plot)

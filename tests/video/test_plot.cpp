@@ -221,14 +221,20 @@ TEST_CASE("plot files: PDF, SVG and PNG by extension, written whole", "[plot]") 
     CHECK(head(folder / "counts.png", 8) == "\x89PNG\r\n\x1a\n");
     CHECK(head(folder / "orbit.pdf", 5) == "%PDF-");
     CHECK(head(folder / "flow.svg", 400).find("<svg") != std::string::npos);
-    // 5 x 3.5 inches at 300 dpi: width and height in the PNG header, big-endian.
-    const std::string png = head(folder / "counts.png", 24);
-    auto be32 = [&](int at) {
+    // 5 x 3.5 inches at 300 dpi: width and height in the PNG header, big-endian, and the
+    // 300 dpi in the pHYs chunk, as pixels per metre (300 / 0.0254), metre the unit.
+    const std::string png = head(folder / "counts.png", 256);
+    auto be32 = [&](std::size_t at) {
         return (std::uint8_t(png[at]) << 24) | (std::uint8_t(png[at + 1]) << 16) |
                (std::uint8_t(png[at + 2]) << 8) | std::uint8_t(png[at + 3]);
     };
     CHECK(be32(16) == 1500);
     CHECK(be32(20) == 1050);
+    const std::size_t phys = png.find("pHYs");
+    REQUIRE(phys != std::string::npos);
+    CHECK(be32(phys + 4) == 11811);
+    CHECK(be32(phys + 8) == 11811);
+    CHECK(png[phys + 12] == 1);
     for (const auto& entry : std::filesystem::directory_iterator(folder))
         CHECK(entry.path().extension() != ".partial");
     CHECK_THROWS_AS(save_count_plot((folder / "counts.jpg").string(), series), InputError);

@@ -2,6 +2,7 @@
 
 #include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
+#include "granclock/png.hpp"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -130,12 +131,17 @@ void PlotCanvas::draw_text_line(const std::string& markup) {
     });
 }
 
-void PlotCanvas::copy_to(Image& target, int x0, int y0) const {
-    const int w = width(), h = height();
+namespace {
+
+// Cairo's premultiplied native-endian ARGB32 as straight RGBA bytes, at (x0, y0) of target.
+void copy_surface(cairo_surface_t* surface, Image& target, int x0, int y0) {
+    cairo_surface_flush(surface);
+    const int w = cairo_image_surface_get_width(surface);
+    const int h = cairo_image_surface_get_height(surface);
     if (x0 < 0 || y0 < 0 || x0 + w > target.width || y0 + h > target.height)
         throw std::invalid_argument("PlotCanvas::copy_to: canvas does not fit the image");
-    const unsigned char* data = cairo_image_surface_get_data(impl_->surface);
-    const int stride = cairo_image_surface_get_stride(impl_->surface);
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const int stride = cairo_image_surface_get_stride(surface);
     for (int y = 0; y < h; ++y) {
         const auto* row = data + static_cast<std::ptrdiff_t>(y) * stride;
         std::uint8_t* out = target.pixel(x0, y0 + y);
@@ -149,6 +155,12 @@ void PlotCanvas::copy_to(Image& target, int x0, int y0) const {
             out[3] = static_cast<std::uint8_t>(a);
         }
     }
+}
+
+} // namespace
+
+void PlotCanvas::copy_to(Image& target, int x0, int y0) const {
+    copy_surface(impl_->surface, target, x0, y0);
 }
 
 Image PlotCanvas::to_image() const {
@@ -195,8 +207,17 @@ void draw_figure(const std::string& kind, const std::string& partial, FigureSize
         drawing(cr, text, style, page);
     }
     cairo_destroy(cr);
-    cairo_status_t status = kind == ".png" ? cairo_surface_write_to_png(surface, partial.c_str())
-                                           : CAIRO_STATUS_SUCCESS;
+    if (kind == ".png") {
+        // Through libpng rather than Cairo's writer, which stores no resolution: the
+        // page's 300 dpi goes into pHYs, so that page layout sizes the figure as drawn.
+        Image image(cairo_image_surface_get_width(surface),
+                    cairo_image_surface_get_height(surface));
+        copy_surface(surface, image, 0, 0);
+        cairo_surface_destroy(surface);
+        write_png(image, partial, kPngDpi);
+        return;
+    }
+    cairo_status_t status = CAIRO_STATUS_SUCCESS;
     cairo_surface_finish(surface);
     if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);

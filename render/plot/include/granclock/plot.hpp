@@ -136,7 +136,8 @@ class PlotCanvas {
     std::unique_ptr<Impl> impl_;
 };
 
-// Files for papers: the format follows the extension (.pdf, .svg: vector; .png: 300 dpi).
+// Files for papers: the format follows the extension (.pdf, .svg: vector; .png: 300 dpi,
+// stored in its pHYs chunk).
 // width_pt and height_pt give the page in points (1/72 inch); fonts are 9 pt.
 // Written to PATH.partial and renamed when complete; InputError for another extension.
 struct FigureSize {
