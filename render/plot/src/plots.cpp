@@ -158,13 +158,20 @@ DataToDevice draw_count_plot(cairo_t* cr, TextPainter& text, const Style& style,
 
 namespace {
 
-// What the orbit's line and dot are, above the axes: "moving average over 600 (r1/g)^1/2".
+// What the orbit's line and dot are, above the axes: "line: moving average over 600
+// (r1/g)^1/2; dot: the last state"; empty when the line is the raw orbit and has no dot.
 std::string orbit_caption(const OrbitPlotOptions& options) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "line: moving average over %.3g (<i>r</i><sub>1</sub>/<i>g</i>)<sup>1/2</sup>%s",
-                  options.smoothing, options.mark_last_point ? "; dot: the last state" : "");
-    return text;
+    std::string caption;
+    if (options.smoothing > 0) {
+        char text[128];
+        std::snprintf(
+            text, sizeof text,
+            "line: moving average over %.3g (<i>r</i><sub>1</sub>/<i>g</i>)<sup>1/2</sup>",
+            options.smoothing);
+        caption = text;
+    }
+    if (options.mark_last_point) caption += caption.empty() ? "dot: now" : "; dot: the last state";
+    return caption;
 }
 
 } // namespace
@@ -172,14 +179,14 @@ std::string orbit_caption(const OrbitPlotOptions& options) {
 DataToDevice draw_orbit(cairo_t* cr, TextPainter& text, const Style& style, Rect outer,
                         const CountSeries& raw, const OrbitPlotOptions& options) {
     AxesSpec spec = fraction_plane(options.title);
-    const bool smoothed = options.smoothing > 0;
-    if (smoothed) spec.top_reserve = text.size("0").y * 1.2;
+    const std::string caption = orbit_caption(options);
+    if (!caption.empty()) spec.top_reserve = text.size("0").y * 1.2;
     const DataToDevice map = draw_axes(cr, text, style, outer, spec);
-    if (smoothed) {
+    if (!caption.empty()) {
         set_gray(cr, 0);
-        text.draw(orbit_caption(options), map.area.x, map.area.y - 0.75 * text.size("0").y,
-                  Anchor::MiddleLeft);
+        text.draw(caption, map.area.x, map.area.y - 0.75 * text.size("0").y, Anchor::MiddleLeft);
     }
+    const bool smoothed = options.smoothing > 0;
     const CountSeries series = smoothed ? moving_average(raw, options.smoothing) : raw;
     cairo_save(cr);
     clip_to(cr, map.area);
