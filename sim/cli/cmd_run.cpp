@@ -139,6 +139,7 @@ Run prepare_new(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>& me
     header.scene = read_scene(reader);
     header.scene.name = run_name(header.scene.name, flags.sets);
     media = make_run_media(reader, header.scene, flags.media, 0);
+    reader.skip("model"); // the flux model's (granclock model); a run does not read it
     reader.finish();
     header.program_version = GRANCLOCK_VERSION;
     header.scene_source = reader.source();

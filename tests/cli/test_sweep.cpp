@@ -291,3 +291,19 @@ TEST_CASE("a point killed between its run's end and its outcome leaves no lock f
     CHECK_FALSE(fs::exists(run + ".lock"));
     CHECK(results_without_wall_time(folder) == table);
 }
+
+TEST_CASE("a sweep's base scene may hold the pictures' and the flux model's tables, as a run's",
+          "[cli]") {
+    const std::string sweep = write_sweep("tables.toml", 20, "", "\"initial.seed\" = [1]");
+    // The base scene gets what `granclock run` accepts: [colours] and [model] too.
+    std::ofstream(in_scratch("tables.toml.scene.toml"), std::ios::app)
+        << "[colours]\nsmall = \"#202020\"\n[model]\nduration = 100.0\n";
+    const Result run =
+        run_granclock("run '" + in_scratch("tables.toml.scene.toml") +
+                      "' --quiet --no-stills --out '" + in_scratch("tables.h5") + "'");
+    INFO(run.err);
+    CHECK(run.exit_code == 0);
+    const Result swept = run_granclock("sweep '" + sweep + "' --quiet");
+    INFO(swept.err);
+    CHECK(swept.exit_code == 0);
+}

@@ -187,4 +187,9 @@ TEST_CASE("bad input gets a clear error", "[flux]") {
     CHECK_THROWS_AS(parameters_of(s, 0.0), InputError);
     CHECK_THROWS_AS(parameters_of(s, {}, -1.0), InputError);
     CHECK_THROWS_WITH(parameters_of(s, -3.0), Catch::Contains("--D"));
+    // A thermal floor has no V_b: its drive.vb default is not taken for one.
+    s.drive.kind = DriveKind::Thermal;
+    CHECK_THROWS_WITH(parameters_of(s), Catch::Contains("thermal") && Catch::Contains("--vb"));
+    CHECK(parameters_of(s, {}, 0.5).floor_speed == 1.0);
+    CHECK(parameters_of(s, 144.0).D == 144.0);
 }

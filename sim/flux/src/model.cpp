@@ -54,6 +54,11 @@ Parameters parameters_of(const System& system, std::optional<double> D, std::opt
         p.floor_speed =
             std::sqrt(16.0 * std::numbers::pi * p.gravity * p.hole_bottom * q * q / p.D);
     } else {
+        // A thermal floor has no speed: its drive.vb is a default nobody set.
+        if (!vb && system.drive.kind == DriveKind::Thermal)
+            throw InputError("drive.kind = thermal: the flux model needs the floor's speed V_b "
+                             "(D = 16 pi g h (1-e^2)^2 / v_b^2), which a thermal floor has not; "
+                             "give --vb or --D");
         const double Vb = vb ? *vb : system.drive.vb;
         require_positive(Vb, vb ? "--vb" : "drive.vb", " (the model needs a shaken floor)");
         p.floor_speed = 2.0 * Vb;

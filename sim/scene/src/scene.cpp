@@ -242,6 +242,11 @@ Scene read_scene(SceneReader& r) {
     return scene;
 }
 
+void skip_other_commands_tables(SceneReader& reader) {
+    for (const char* table : {"camera", "colours", "stills", "movie", "model"})
+        reader.skip(table);
+}
+
 const std::string& default_scene_text() {
     // Fig. 2(a2) of the paper: Psi = 19, N = 400, V_b = 0.72, where it reports oscillation.
     static const std::string text = R"(# Embedded default scene: the paper's Fig. 2(a2).

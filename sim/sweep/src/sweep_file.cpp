@@ -209,13 +209,12 @@ std::string text_key(const SweepFile& file, const toml::table& root, const std::
 }
 
 // The base scene with a point's assignments, read as `granclock run` would read it
-// (the pictures' tables are left to other commands: a sweep only computes).
+// (the pictures' and the model's tables are left to other commands: a sweep only computes).
 void check_point_scene(const Sweep& sweep, const SweepPoint& point) {
     try {
         SceneReader reader = SceneReader::from_file(sweep.scene, point.assignments);
         read_scene(reader);
-        for (const char* table : {"camera", "stills", "movie"})
-            reader.skip(table);
+        skip_other_commands_tables(reader);
         reader.finish();
     } catch (const InputError& e) {
         throw InputError(sweep.file + ": point " + point.name + ": " + e.what());

@@ -18,8 +18,7 @@ Run start_run(const Sweep& sweep, const SweepPoint& point, const std::string& pa
     SceneReader reader = SceneReader::from_file(sweep.scene, point.assignments);
     RunHeader header;
     header.scene = read_scene(reader);
-    for (const char* table : {"camera", "stills", "movie"})
-        reader.skip(table);
+    skip_other_commands_tables(reader);
     reader.finish();
     header.program_version = GRANCLOCK_VERSION;
     header.scene_source = sweep.scene;
