@@ -218,8 +218,7 @@ std::vector<double> strip_times(const RunFrames& frames, const RenderArgs& args)
 // The run's [movie] keys, the flags on top; every stored frame is a movie frame.
 MovieSettings movie_settings_for(const RunReader& run, const RenderArgs& args) {
     SceneReader reader(run.header().scene_text, args.run_file + " (scene)", args.sets);
-    MovieSettings settings =
-        read_movie_settings(reader, "out/" + run.header().scene.name + ".mp4");
+    MovieSettings settings = read_movie_settings(reader, "out/" + run.header().scene.name + ".mp4");
     refuse_unread(reader, [](const std::string& key) { return key.starts_with("movie."); });
     MovieOverrides overrides = args.movie;
     if (!args.size.empty()) std::tie(overrides.width, overrides.height) = parse_size(args.size);
