@@ -57,14 +57,15 @@ struct Checked {
     flux::TemperatureLaw fitted_law;
 };
 
-void require_profiles(const std::string& path, const RunReader& run) {
+void require_inputs(const std::string& path, const RunReader& run) {
     if (!run.has_profiles())
         throw InputError(path + ": the run kept no height profiles; run the scene again with "
                                 "output.profile_interval > 0 (for example --set "
                                 "output.profile_interval=10)");
-    if (!run.has_crossings())
-        throw InputError(path + ": a run file of format 1.0 keeps no passages through the "
-                                "hole; run the scene again");
+    // The passages' populations are followed from the first count sample.
+    if (run.counts().empty())
+        throw InputError(path + ": the run kept no counts; run the scene again with "
+                                "output.count_interval > 0");
 }
 
 std::vector<OutflowRow> outflow_rows(const AssumptionArgs& a, const RunReader& run,
@@ -94,7 +95,7 @@ std::vector<OutflowRow> outflow_rows(const AssumptionArgs& a, const RunReader& r
 }
 
 Checked check(const AssumptionArgs& a, const RunReader& run) {
-    require_profiles(a.run, run);
+    require_inputs(a.run, run);
     const auto samples = run.profiles();
     if (samples.size() < kFewestSamples)
         throw InputError(a.run + ": " + std::to_string(samples.size()) +

@@ -76,6 +76,11 @@ NUMERIC_FLAGS = [
     ("flux {run}", "--small-bin"),
     ("flux {run}", "--large-bin"),
     ("flux {run}", "--min-time"),
+    ("assumptions {run}", "--transient"),
+    ("assumptions {run}", "--small-bin"),
+    ("assumptions {run}", "--batches"),
+    ("assumptions {run}", "--min-samples"),
+    ("assumptions {run}", "--min-time"),
     ("sweep {sweep}", "--jobs"),
     ("sweep {sweep}", "--point"),
     ("run {scene} --out {out}.h5", "--until"),
@@ -87,6 +92,7 @@ MAYBE_FLAG_VALUES = ["-1", "-1e300", "0x1"]  # some flags take them (--from -1: 
 FILE_READERS = [
     "run {file} --out {out}.h5", "analyze {file}", "render {file} --still t=1 --out {out}.png",
     "plot {file} --counts {out}.png", "export {file} --xyz {out}.xyz", "flux {file}",
+    "assumptions {file}",
     "model {file}", "sweep {file}", "run --resume {file}",
     "check-frame {scene_run} --frame 0 --reference {file}",
 ]
@@ -213,7 +219,8 @@ class Corpus:
         good = bytearray(open(self.run_file, "rb").read())
         rng = random.Random(2026)
         readers = ["analyze {file}", "render {file} --still t=100 --out {out}.png",
-                   "export {file} --xyz {out}.xyz", "flux {file}", "run --resume {file}"]
+                   "export {file} --xyz {out}.xyz", "flux {file}", "assumptions {file}",
+                   "run --resume {file}"]
         for k in range(count):
             data = bytearray(good)
             byte = rng.randrange(len(data))
