@@ -133,4 +133,12 @@ TEST_CASE("granclock assumptions says which key turns profiles on", "[cli]") {
     const Result too_short = run_granclock("assumptions '" + short_run + "'");
     CHECK(too_short.exit_code == 2);
     CHECK_THAT(too_short.err, Contains("5 profile samples") && Contains("need 20"));
+
+    const std::string no_counts = in_scratch("no-counts.h5");
+    REQUIRE(run_granclock("run '" + ci_scene() + "' --set output.count_interval=0 --set " +
+                          "output.profile_interval=5 --out '" + no_counts + "' --quiet")
+                .exit_code == 0);
+    const Result uncounted = run_granclock("assumptions '" + no_counts + "'");
+    CHECK(uncounted.exit_code == 2);
+    CHECK_THAT(uncounted.err, Contains("output.count_interval"));
 }
