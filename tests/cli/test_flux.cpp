@@ -126,19 +126,19 @@ TEST_CASE("granclock assumptions says which key turns profiles on", "[cli]") {
     CHECK_THAT(r.err, Contains(ci_run()) && Contains("output.profile_interval"));
     CHECK(r.out.empty());
 
-    const std::string short_run = in_scratch("short-profiles.h5");
-    REQUIRE(run_granclock("run '" + ci_scene() + "' --set output.duration=20 --set " +
-                          "output.profile_interval=5 --out '" + short_run + "' --quiet")
-                .exit_code == 0);
-    const Result too_short = run_granclock("assumptions '" + short_run + "'");
+    // `granclock assumptions` on a CI run with profiles every 5 and these keys set.
+    const auto assumptions_of = [](const std::string& name, const std::string& sets) {
+        const std::string run = in_scratch(name);
+        REQUIRE(run_granclock("run '" + ci_scene() + "' " + sets +
+                              " --set output.profile_interval=5 --out '" + run + "' --quiet")
+                    .exit_code == 0);
+        return run_granclock("assumptions '" + run + "'");
+    };
+    const Result too_short = assumptions_of("short-profiles.h5", "--set output.duration=20");
     CHECK(too_short.exit_code == 2);
     CHECK_THAT(too_short.err, Contains("5 profile samples") && Contains("need 20"));
 
-    const std::string no_counts = in_scratch("no-counts.h5");
-    REQUIRE(run_granclock("run '" + ci_scene() + "' --set output.count_interval=0 --set " +
-                          "output.profile_interval=5 --out '" + no_counts + "' --quiet")
-                .exit_code == 0);
-    const Result uncounted = run_granclock("assumptions '" + no_counts + "'");
+    const Result uncounted = assumptions_of("no-counts.h5", "--set output.count_interval=0");
     CHECK(uncounted.exit_code == 2);
     CHECK_THAT(uncounted.err, Contains("output.count_interval"));
 }
