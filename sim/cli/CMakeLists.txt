@@ -2,9 +2,9 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 set(cli_sources main.cpp cmd_run.cpp cmd_model.cpp cmd_analyze.cpp cmd_export.cpp cmd_flux.cpp
-                cmd_assumptions.cpp flux_report.cpp cmd_sweep.cpp sweep_local.cpp sweep_slurm.cpp)
+                cmd_assumptions.cpp flux_report.cpp cmd_sweep.cpp cmd_keys.cpp)
 if(GRANCLOCK_WITH_RENDER)
-  list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp phase_figure.cpp run_media.cpp movie_plan.cpp)
+  list(APPEND cli_sources cmd_render.cpp cmd_plot.cpp run_media.cpp movie_plan.cpp)
 else()
   list(APPEND cli_sources run_media_none.cpp)
 endif()
@@ -19,7 +19,7 @@ target_link_libraries(granclock PRIVATE granclock_run granclock_engine granclock
 if(GRANCLOCK_WITH_RENDER)
   target_compile_definitions(granclock PRIVATE GRANCLOCK_WITH_RENDER=1)
   target_link_libraries(granclock PRIVATE granclock_capture granclock_render granclock_video
-                                          granclock_plot)
+                                          granclock_plot granclock_figures)
 endif()
 target_compile_definitions(granclock PRIVATE GRANCLOCK_VERSION="${PROJECT_VERSION}")
 granclock_warnings(granclock)

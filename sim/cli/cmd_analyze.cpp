@@ -5,6 +5,7 @@
 #include "option_checks.hpp"
 #include "text_format.hpp"
 
+#include "granclock/population_json.hpp"
 #include "granclock/runfile.hpp"
 
 #include <algorithm>
@@ -63,33 +64,6 @@ std::string describe(const PopulationSummary& s) {
     return text;
 }
 
-nlohmann::json to_json(const PopulationSummary& s) {
-    nlohmann::json out{
-        {"state", s.state},
-        {"reason", s.reason},
-        {"looks_like", s.looks_like},
-        {"period", s.period},
-        {"period_error", s.period_error},
-        {"oscillations", s.oscillations},
-        {"from", s.from},
-        {"to", s.to},
-        {"orbit", {{"branch", s.orbit.branch}, {"branch_share", s.orbit.branch_share}}}};
-    for (int i = 0; i < 2; ++i) {
-        const SpeciesSummary& sp = s.species[i];
-        out[i == kSmall ? "small" : "large"] = {{"mean_left", sp.mean},
-                                                {"mean_left_error", sp.mean_error},
-                                                {"batch_time", sp.batch_time},
-                                                {"batches", sp.batches},
-                                                {"correlation_time", sp.correlation_time},
-                                                {"min_left", sp.min},
-                                                {"max_left", sp.max},
-                                                {"low_left", sp.low},
-                                                {"high_left", sp.high},
-                                                {"crossings", sp.crossings}};
-    }
-    return out;
-}
-
 void register_analyze(CLI::App& app, Command& chosen) {
     struct Flags {
         std::string run;
@@ -127,7 +101,7 @@ void register_analyze(CLI::App& app, Command& chosen) {
                 set_rate_errors(*flux, crossings, summary.species[kSmall].batch_time);
             }
             if (flags->json) {
-                nlohmann::json report = to_json(summary);
+                nlohmann::json report = summary;
                 if (flux) report["hole_flux"] = to_json(*flux);
                 std::printf("%s\n", report.dump(2).c_str());
             } else {

@@ -1,23 +1,31 @@
 // granclock sweep: a base scene run over a grid of keys, here or as a Slurm job array
-// (docs/sweeps.md). The sweep's parts are granclock_sweep's; the processes and the job
-// array are in sweep_local.cpp and sweep_slurm.cpp.
+// (docs/sweeps.md). The sweep, its worker processes and its job array are granclock_sweep's;
+// this file parses the flags and says what they did.
 #include "commands.hpp"
 #include "option_checks.hpp"
-#include "sweep_commands.hpp"
 #include "text_format.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/interrupt.hpp"
 #include "granclock/sweep_continuation.hpp"
+#include "granclock/sweep_executors.hpp"
 #include "granclock/sweep_point.hpp"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <thread>
 
 namespace granclock::cli {
 namespace {
+
+// This program's own path, for the processes and job scripts that run the points.
+std::string own_executable() {
+    return std::filesystem::read_symlink("/proc/self/exe").string();
+}
 
 struct SweepFlags {
     std::string file;
@@ -53,6 +61,80 @@ int run_one_point(const Sweep& sweep, int index, double continue_to) {
     return result->ok ? 0 : result->exit_status;
 }
 
+// The worker pool, its progress line on stderr (rewritten in place at a terminal) unless
+// --quiet; the line is ended once the workers are.
+WorkersEnd run_pool(const Sweep& sweep, const std::vector<PointTask>& tasks, int jobs, bool quiet) {
+    const bool terminal = !quiet && isatty(STDERR_FILENO);
+    WorkerPool pool{own_executable(), jobs, {}};
+    if (!quiet)
+        pool.on_progress = [terminal](const std::string& line) {
+            std::fprintf(stderr, terminal ? "\r%s   " : "%s\n", line.c_str());
+        };
+    const WorkersEnd end = run_workers(sweep, tasks, pool);
+    if (terminal) std::fprintf(stderr, "\n");
+    return end;
+}
+
+// The points left, each to its end, then the results table. Exit code 0 when every point
+// finished, 1 when some failed or the sweep was interrupted.
+int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
+    std::vector<PointTask> tasks;
+    for (int index : points_to_run(sweep))
+        tasks.push_back({index, 0});
+    const WorkersEnd end = run_pool(sweep, tasks, jobs, quiet);
+    const std::size_t gathered = gather_results(sweep);
+    if (!quiet)
+        std::printf("granclock: sweep %s: %zu of %zu points have an outcome, %d failed; table in "
+                    "%s/results.h5 and results.csv\n",
+                    sweep.file.c_str(), gathered, sweep.points.size(), end.failed,
+                    sweep.folder.c_str());
+    return end.stopped || end.failed > 0 ? 1 : 0;
+}
+
+// --status: the points' outcomes, the job array's tasks once submitted. Exit code 1 when
+// the array is done with points failed or lost.
+int report_status(const Sweep& sweep) {
+    const SweepStatus s = sweep_status(sweep);
+    const char* file = sweep.file.c_str();
+    if (s.job.empty()) {
+        std::printf("sweep %s: %d done, %d failed, %d without an outcome (running or left)\n", file,
+                    s.done, s.failed, s.unfinished);
+        if (s.gathered)
+            std::printf("granclock: table of the points done so far in %s/results.h5 and "
+                        "results.csv\n",
+                        sweep.folder.c_str());
+        return 0;
+    }
+    std::printf("sweep %s, job %s: %d done, %d running, %d pending, %d failed, %d without an "
+                "outcome\n",
+                file, s.job.c_str(), s.done, s.running, s.pending, s.failed, s.unfinished);
+    if (!s.gathered) return 0;
+    std::printf("granclock: the array is done; table in %s/results.h5 and results.csv\n",
+                sweep.folder.c_str());
+    return s.failed + s.unfinished > 0 ? 1 : 0;
+}
+
+int submit(const Sweep& sweep, const SlurmOptions& options) {
+    const SlurmSubmission submitted = submit_slurm_sweep(sweep, options, own_executable());
+    std::printf("granclock: submitted job array %s (%s); follow it with: granclock sweep "
+                "%s --status\n",
+                submitted.job.c_str(),
+                count_of(static_cast<long long>(submitted.tasks), "task").c_str(),
+                sweep.file.c_str());
+    return 0;
+}
+
+// --dry-run: the worker commands of the points left, one a line.
+int print_workers(const Sweep& sweep) {
+    for (int index : points_to_run(sweep)) {
+        std::string line;
+        for (const std::string& arg : worker_command(sweep, own_executable(), {index, 0}))
+            line += (line.empty() ? "" : " ") + arg;
+        std::printf("%s\n", line.c_str());
+    }
+    return 0;
+}
+
 // Steps of continuation until no undetermined grid point has a run left below the cap,
 // then the results table and why each grid point still undetermined is so.
 int continue_undetermined(const Sweep& sweep, double cap, int jobs, bool quiet) {
@@ -76,7 +158,7 @@ int continue_undetermined(const Sweep& sweep, double cap, int jobs, bool quiet) 
                     count_of(static_cast<long long>(tasks.size()), "undetermined run").c_str(),
                     longest);
         std::fflush(stdout);
-        const WorkersEnd end = run_workers(sweep, tasks, jobs, quiet);
+        const WorkersEnd end = run_pool(sweep, tasks, jobs, quiet);
         failed += end.failed;
         if (end.stopped) {
             gather_results(sweep);
@@ -108,18 +190,13 @@ int sweep_with(const SweepFlags& flags) {
         gather_results(sweep);
         return 0;
     }
-    if (flags.status) return slurm_sweep_status(sweep);
+    if (flags.status) return report_status(sweep);
     if (flags.slurm && flags.dry_run) {
-        std::printf("%s", slurm_job_script(sweep, flags.slurm_options).c_str());
+        std::printf("%s", slurm_job_script(sweep, flags.slurm_options, own_executable()).c_str());
         return 0;
     }
-    if (flags.slurm) return submit_slurm_sweep(sweep, flags.slurm_options);
-    if (flags.dry_run) {
-        for (int index : points_to_run(sweep))
-            std::printf("%s sweep %s --folder %s --point %d\n", own_executable().c_str(),
-                        sweep.file.c_str(), sweep.folder.c_str(), index);
-        return 0;
-    }
+    if (flags.slurm) return submit(sweep, flags.slurm_options);
+    if (flags.dry_run) return print_workers(sweep);
     return run_local_sweep(sweep, flags.jobs, flags.quiet);
 }
 

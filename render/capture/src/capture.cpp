@@ -1,5 +1,6 @@
 #include "granclock/capture.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace granclock {
@@ -31,14 +32,11 @@ std::vector<std::string> MovieSampler::finish() {
 StillsSampler::StillsSampler(render::Stills stills, std::string scene_name)
     : stills_(std::move(stills)), scene_name_(std::move(scene_name)) {}
 
-double StillsSampler::next_time() const {
-    return next_ < stills_.times.size() ? stills_.times[next_] : kNoSample;
-}
-
-// A resumed run draws only what lies ahead.
+// A resumed run draws only what lies ahead (the times are sorted).
 void StillsSampler::start(const Trajectory& trajectory, const RunLog&) {
-    while (next_ < stills_.times.size() && stills_.times[next_] < trajectory.time())
-        ++next_;
+    const auto ahead =
+        std::lower_bound(stills_.times.begin(), stills_.times.end(), trajectory.time());
+    reschedule(Schedule(std::vector<double>(ahead, stills_.times.end())));
 }
 
 void StillsSampler::capture(const Trajectory& trajectory, RunLog&) {
@@ -51,7 +49,6 @@ void StillsSampler::capture(const Trajectory& trajectory, RunLog&) {
                                          trajectory.floor_height(), speeds),
                         stills_.options, path, trajectory.time());
     written_.push_back(path);
-    ++next_;
 }
 
 std::vector<std::unique_ptr<Sampler>> picture_samplers(SceneReader& reader, const Scene& scene,

@@ -1,5 +1,7 @@
 #include "granclock/movie_recorder.hpp"
 
+#include "granclock/drives.hpp"
+
 #include "granclock/populations.hpp"
 
 namespace granclock {
@@ -33,7 +35,7 @@ MovieRecorder::MovieRecorder(const MovieSettings& settings, const render::Render
                              const Scene& scene, const std::vector<std::uint8_t>& species)
     : settings_(settings) {
     const System& s = scene.system;
-    caption_.vb = s.drive.vb;
+    caption_.drive = describe_drive(s.drive, "%.2f", TextStyle::Markup);
     caption_.particles = s.particle_count();
     caption_.psi = s.species[kLarge].count > 0
                        ? static_cast<double>(s.species[kSmall].count) / s.species[kLarge].count
@@ -50,10 +52,6 @@ void MovieRecorder::on_counts(const Counts& c) {
     counts_.push_back(c);
 }
 
-double MovieRecorder::next_time() const {
-    return next_index_ * settings_.frame_interval;
-}
-
 void MovieRecorder::add(double time, std::vector<float> positions, std::vector<float> speeds,
                         double floor_height) {
     FrameJob job;
@@ -67,8 +65,6 @@ void MovieRecorder::add(double time, std::vector<float> positions, std::vector<f
     // The state so far, as `granclock analyze` would name it (docs/states.md).
     job.caption.state = state_label(summarize_populations(counts_));
     pipeline_->push(std::move(job));
-    while (next_time() <= time)
-        ++next_index_;
 }
 
 std::string MovieRecorder::finish() {

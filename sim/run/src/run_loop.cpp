@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace granclock {
 
@@ -14,16 +16,20 @@ Schedule::Schedule(double interval, double start, bool include_start)
                            : static_cast<long>(std::floor(k + 1e-9)) + 1;
 }
 
+Schedule::Schedule(std::vector<double> times) : times_(std::move(times)) {}
+
 double Schedule::next() const {
+    if (!times_.empty())
+        return static_cast<std::size_t>(index_) < times_.size() ? times_[index_] : kNoSample;
     return interval_ > 0 ? static_cast<double>(index_) * interval_ : kNoSample;
 }
 
-void Schedule::advance() {
-    ++index_;
-}
-
 void Schedule::advance_past(double t) {
-    if (interval_ <= 0) return;
+    if (next() == kNoSample) return;
+    if (!times_.empty()) {
+        ++index_;
+        return;
+    }
     index_ = std::max(index_ + 1, static_cast<long>(std::floor(t / interval_)) + 1);
     while (next() <= t) // round-off of t / interval
         ++index_;
@@ -31,6 +37,22 @@ void Schedule::advance_past(double t) {
 
 LoopEnd run_loop(Trajectory& trajectory, std::span<Sampler* const> samplers, RunLog& log,
                  const LoopOptions& options) {
+    // Every capture moves the sampler's schedule on. Still due then, with no time of its
+    // schedule left at `at`, it would be captured for ever: refused instead.
+    const auto capture_due = [&](Sampler& s, double at) {
+        while (s.next_time() <= at) {
+            s.capture(trajectory, log);
+            s.schedule_.advance_past(at);
+            if (s.next_time() <= at && s.schedule_.next() > at) {
+                char message[160];
+                std::snprintf(message, sizeof message,
+                              "a sampler is still due at t = %.17g after its capture there: its "
+                              "next_time() does not move on",
+                              at);
+                throw std::logic_error(message);
+            }
+        }
+    };
     for (Sampler* s : samplers)
         s->start(trajectory, log);
     double end = options.end;
@@ -51,8 +73,7 @@ LoopEnd run_loop(Trajectory& trajectory, std::span<Sampler* const> samplers, Run
             at = t;
         }
         for (Sampler* s : samplers)
-            while (s->next_time() <= at)
-                s->capture(trajectory, log);
+            capture_due(*s, at);
         if (options.on_step) options.on_step(trajectory);
     }
     return result;

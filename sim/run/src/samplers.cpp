@@ -5,16 +5,28 @@
 
 namespace granclock {
 
+namespace {
+
+Schedule times_of(const std::vector<Counts>& counts) {
+    std::vector<double> times;
+    for (const Counts& c : counts)
+        times.push_back(c.time);
+    return Schedule(std::move(times));
+}
+
+} // namespace
+
+StoredCountSampler::StoredCountSampler(std::vector<Counts> counts)
+    : Sampler(times_of(counts)), counts_(std::move(counts)) {}
+
 void CountSampler::capture(const Trajectory&, RunLog& log) {
     const Counts c = sim_.counts();
     if (writer_) writer_->append_counts(c);
     log.counts.push_back(c);
-    schedule_.advance();
 }
 
 void EnergySampler::capture(const Trajectory&, RunLog&) {
     writer_.append_energy(sim_.energy());
-    schedule_.advance();
 }
 
 void FrameSampler::capture(const Trajectory& trajectory, RunLog&) {
@@ -23,12 +35,11 @@ void FrameSampler::capture(const Trajectory& trajectory, RunLog&) {
     frame.floor_height = trajectory.floor_height();
     trajectory.positions(frame.positions);
     writer_.append_frame(frame);
-    schedule_.advance();
 }
 
 ProfileSampler::ProfileSampler(const Simulator& sim, Schedule schedule, double bin_height,
                                RunWriter& writer)
-    : sim_(sim), schedule_(schedule), bin_height_(bin_height),
+    : Sampler(std::move(schedule)), sim_(sim), bin_height_(bin_height),
       bin_count_(profile_bin_count(writer.header().scene)), writer_(writer) {}
 
 void ProfileSampler::capture(const Trajectory& trajectory, RunLog&) {
@@ -45,12 +56,10 @@ void ProfileSampler::capture(const Trajectory& trajectory, RunLog&) {
             sim_.velocity_of(i));
     }
     writer_.append_profile(sample);
-    schedule_.advance();
 }
 
-void CheckpointSampler::capture(const Trajectory& trajectory, RunLog&) {
+void CheckpointSampler::capture(const Trajectory&, RunLog&) {
     writer_.write_checkpoint(sim_.checkpoint());
-    due_.advance_past(trajectory.time());
 }
 
 } // namespace granclock

@@ -3,6 +3,7 @@
 #include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/hdf5_wrap.hpp"
+#include "granclock/population_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,20 +18,18 @@ namespace {
 
 using nlohmann::json;
 
-json species_json(const SpeciesSummary& s) {
-    return {{"mean", s.mean}, {"min", s.min},   {"max", s.max},
-            {"low", s.low},   {"high", s.high}, {"crossings", s.crossings}};
-}
-
-SpeciesSummary species_from(const json& j) {
-    SpeciesSummary s;
-    s.mean = j.at("mean");
-    s.min = j.at("min");
-    s.max = j.at("max");
-    s.low = j.at("low");
-    s.high = j.at("high");
-    s.crossings = j.at("crossings");
-    return s;
+// An outcome file written before it held the summary as `granclock analyze --json`
+// prints it: the species' keys without "_left" and the orbit's at the top, given their
+// names of now so that the finished points of an older sweep need not run again.
+json with_summary_keys_of_now(json j) {
+    if (j.contains("orbit")) return j;
+    for (const char* species : {"small", "large"}) {
+        json& s = j.at(species);
+        for (const std::string key : {"mean", "min", "max", "low", "high"})
+            s[key + "_left"] = s.at(key);
+    }
+    j["orbit"] = {{"branch", j.at("branch")}, {"branch_share", j.at("branch_share")}};
+    return j;
 }
 
 // One table column: its name and the text (CSV) and number (HDF5) of each row, or the
@@ -207,28 +206,17 @@ std::vector<PointResult> read_point_results(const Sweep& sweep) {
     return results;
 }
 
+// The point's own keys beside its summary's (population_json.hpp).
 void write_point_result(const std::string& path, const PointResult& r) {
-    const PopulationSummary& s = r.summary;
-    const json j{{"index", r.index},
-                 {"name", r.name},
-                 {"ok", r.ok},
-                 {"exit_status", r.exit_status},
-                 {"message", r.message},
-                 {"state", s.state},
-                 {"reason", s.reason},
-                 {"looks_like", s.looks_like},
-                 {"period", s.period},
-                 {"period_error", s.period_error},
-                 {"oscillations", s.oscillations},
-                 {"from", s.from},
-                 {"to", s.to},
-                 {"small", species_json(s.species[kSmall])},
-                 {"large", species_json(s.species[kLarge])},
-                 {"branch", s.orbit.branch},
-                 {"branch_share", s.orbit.branch_share},
-                 {"simulated_time", r.simulated_time},
-                 {"wall_seconds", r.wall_seconds},
-                 {"events", r.events}};
+    json j = r.summary;
+    j.update({{"index", r.index},
+              {"name", r.name},
+              {"ok", r.ok},
+              {"exit_status", r.exit_status},
+              {"message", r.message},
+              {"simulated_time", r.simulated_time},
+              {"wall_seconds", r.wall_seconds},
+              {"events", r.events}});
     write_atomically(path, [&](const std::string& partial) {
         std::ofstream out(partial);
         out << j.dump(1) << "\n";
@@ -247,19 +235,7 @@ std::optional<PointResult> read_point_result(const std::string& path) {
         r.ok = j.at("ok");
         r.exit_status = j.at("exit_status");
         r.message = j.at("message");
-        PopulationSummary& s = r.summary;
-        s.state = j.at("state");
-        s.reason = j.at("reason");
-        s.looks_like = j.value("looks_like", ""); // outcomes written before it was kept
-        s.period = j.at("period");
-        s.period_error = j.at("period_error");
-        s.oscillations = j.at("oscillations");
-        s.from = j.at("from");
-        s.to = j.at("to");
-        s.species[kSmall] = species_from(j.at("small"));
-        s.species[kLarge] = species_from(j.at("large"));
-        s.orbit.branch = j.at("branch");
-        s.orbit.branch_share = j.at("branch_share");
+        r.summary = with_summary_keys_of_now(j).get<PopulationSummary>();
         r.simulated_time = j.at("simulated_time");
         r.wall_seconds = j.at("wall_seconds");
         r.events = j.at("events");

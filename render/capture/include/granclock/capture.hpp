@@ -13,13 +13,14 @@
 
 namespace granclock {
 
-// A movie frame at every movie frame interval; the count plot shows the log's counts.
-// The encoder starts with the run (start()), when the spheres are known.
+// A movie frame where the run starts, then at every multiple of the movie frame interval
+// after it; the count plot shows the log's counts. The encoder starts with the run
+// (start()), when the spheres are known.
 class MovieSampler final : public Sampler {
   public:
     MovieSampler(MovieSettings settings, render::RenderOptions view, Scene scene)
-        : settings_(std::move(settings)), view_(std::move(view)), scene_(std::move(scene)) {}
-    double next_time() const override { return recorder_ ? recorder_->next_time() : kNoSample; }
+        : Sampler(Schedule(settings.frame_interval, 0, true)), settings_(std::move(settings)),
+          view_(std::move(view)), scene_(std::move(scene)) {}
     void start(const Trajectory& trajectory, const RunLog&) override;
     void capture(const Trajectory& trajectory, RunLog& log) override;
     std::vector<std::string> finish() override;
@@ -39,7 +40,6 @@ class MovieSampler final : public Sampler {
 class StillsSampler final : public Sampler {
   public:
     StillsSampler(render::Stills stills, std::string scene_name);
-    double next_time() const override;
     void start(const Trajectory& trajectory, const RunLog&) override;
     void capture(const Trajectory& trajectory, RunLog&) override;
     std::vector<std::string> finish() override { return written_; }
@@ -47,7 +47,6 @@ class StillsSampler final : public Sampler {
   private:
     render::Stills stills_;
     std::string scene_name_;
-    std::size_t next_ = 0;
     render::Renderer renderer_; // no GL context until the first still
     std::vector<std::string> written_;
 };

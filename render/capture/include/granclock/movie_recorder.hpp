@@ -20,8 +20,6 @@ class MovieRecorder {
     ~MovieRecorder();
 
     void on_counts(const Counts& counts);
-    // The next simulated time a frame is due, and adding that frame.
-    double next_time() const;
     // `speeds` (one per sphere) only when the view colours by speed; else empty.
     void add(double time, std::vector<float> positions, std::vector<float> speeds,
              double floor_height);
@@ -33,7 +31,6 @@ class MovieRecorder {
     Caption caption_;
     CountSeries series_;
     std::vector<Counts> counts_; // for the state named in the caption
-    long next_index_ = 0;
     std::unique_ptr<MovieWriter> writer_;
     std::unique_ptr<MoviePipeline> pipeline_;
 };

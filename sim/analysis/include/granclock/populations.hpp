@@ -5,7 +5,8 @@
 // went through the hole.
 #pragma once
 
-#include "granclock/simulator.hpp"
+#include "granclock/engine_types.hpp"
+#include "granclock/system.hpp"
 
 #include <array>
 #include <string>

@@ -7,6 +7,7 @@
 #include "granclock/simulator.hpp"
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace granclock {
@@ -15,23 +16,18 @@ namespace granclock {
 class CountSampler final : public Sampler {
   public:
     CountSampler(const Simulator& sim, Schedule schedule, RunWriter* writer)
-        : sim_(sim), schedule_(schedule), writer_(writer) {}
-    double next_time() const override { return schedule_.next(); }
+        : Sampler(std::move(schedule)), sim_(sim), writer_(writer) {}
     void capture(const Trajectory&, RunLog& log) override;
 
   private:
     const Simulator& sim_;
-    Schedule schedule_;
     RunWriter* writer_;
 };
 
-// The count samples of a stored run, handed to the log at their times.
+// The count samples of a stored run, handed to the log at their times, one capture each.
 class StoredCountSampler final : public Sampler {
   public:
-    explicit StoredCountSampler(std::vector<Counts> counts) : counts_(std::move(counts)) {}
-    double next_time() const override {
-        return next_ < counts_.size() ? counts_[next_].time : kNoSample;
-    }
+    explicit StoredCountSampler(std::vector<Counts> counts);
     void capture(const Trajectory&, RunLog& log) override {
         log.counts.push_back(counts_[next_++]);
     }
@@ -44,25 +40,22 @@ class StoredCountSampler final : public Sampler {
 class EnergySampler final : public Sampler {
   public:
     EnergySampler(const Simulator& sim, Schedule schedule, RunWriter& writer)
-        : sim_(sim), schedule_(schedule), writer_(writer) {}
-    double next_time() const override { return schedule_.next(); }
+        : Sampler(std::move(schedule)), sim_(sim), writer_(writer) {}
     void capture(const Trajectory&, RunLog&) override;
 
   private:
     const Simulator& sim_;
-    Schedule schedule_;
     RunWriter& writer_;
 };
 
 // All sphere centres (float32) and the floor's height.
 class FrameSampler final : public Sampler {
   public:
-    FrameSampler(Schedule schedule, RunWriter& writer) : schedule_(schedule), writer_(writer) {}
-    double next_time() const override { return schedule_.next(); }
+    FrameSampler(Schedule schedule, RunWriter& writer)
+        : Sampler(std::move(schedule)), writer_(writer) {}
     void capture(const Trajectory& trajectory, RunLog&) override;
 
   private:
-    Schedule schedule_;
     RunWriter& writer_;
 };
 
@@ -71,12 +64,10 @@ class FrameSampler final : public Sampler {
 class ProfileSampler final : public Sampler {
   public:
     ProfileSampler(const Simulator& sim, Schedule schedule, double bin_height, RunWriter& writer);
-    double next_time() const override { return schedule_.next(); }
     void capture(const Trajectory& trajectory, RunLog&) override;
 
   private:
     const Simulator& sim_;
-    Schedule schedule_;
     double bin_height_;
     std::size_t bin_count_;
     RunWriter& writer_;
@@ -84,19 +75,20 @@ class ProfileSampler final : public Sampler {
 };
 
 // The full state, at the first boundary of the rebase grid at or after each multiple of
-// the interval: a checkpoint is always one the run can continue from bit for bit.
+// the interval: a checkpoint is always one the run can continue from bit for bit. (The
+// loop moves the schedule past the boundary reached, however many multiples it passed.)
 class CheckpointSampler final : public Sampler {
   public:
     CheckpointSampler(const Simulator& sim, Schedule schedule, RunWriter& writer)
-        : sim_(sim), due_(schedule), writer_(writer) {}
+        : Sampler(std::move(schedule)), sim_(sim), writer_(writer) {}
     double next_time() const override {
-        return due_.next() == kNoSample ? kNoSample : sim_.boundary_at_or_after(due_.next());
+        const double due = schedule().next();
+        return due == kNoSample ? kNoSample : sim_.boundary_at_or_after(due);
     }
-    void capture(const Trajectory& trajectory, RunLog&) override;
+    void capture(const Trajectory&, RunLog&) override;
 
   private:
     const Simulator& sim_;
-    Schedule due_;
     RunWriter& writer_;
 };
 

@@ -1,15 +1,13 @@
-#include "phase_figure.hpp"
-
-#include "model_scene.hpp"
+#include "granclock/sweep_figures.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
-#include "granclock/sweep_results.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
-namespace granclock::cli {
+namespace granclock {
 namespace {
 
 const std::string kPhi2 = "<i>φ</i><sub>2</sub>";
@@ -79,13 +77,13 @@ std::pair<double, double> cycle_window(const flux::Scan& coarse) {
 
 // The model's states at one phi2 over D, its Hopf point, and the periods of its cycles
 // (sampled finely across the window where it may oscillate, too narrow for the grid).
-void add_model_column(PhaseFigure& figure, const ModelScene& base, double phi2,
+void add_model_column(PhaseFigure& figure, const FluxScene& base, double phi2,
                       Polyline& hopf_line) {
-    System system = base.scene.system;
+    System system = base.system;
     const int total = system.particle_count();
     system.species[kLarge].count = static_cast<int>(std::lround(phi2 * total));
     system.species[kSmall].count = total - system.species[kLarge].count;
-    const flux::State start = flux::initial_state(base.scene.initial);
+    const flux::State start = flux::initial_state(base.initial);
     const flux::Scan coarse = flux::scan(system, flux::ScanVariable::D, kDFrom, kDTo, kDStep, start,
                                          base.settings.attractor);
     for (const auto& point : coarse.points)
@@ -104,14 +102,13 @@ void add_model_column(PhaseFigure& figure, const ModelScene& base, double phi2,
     if (!curve.points.empty()) figure.model_period.curves.push_back(std::move(curve));
 }
 
-void add_model(PhaseFigure& figure, const std::vector<CellResult>& cells, const std::string& scene,
+void add_model(PhaseFigure& figure, const std::vector<CellResult>& cells, const FluxScene& base,
                const std::string& file) {
     double low = 1, high = 0;
     for (const CellResult& cell : cells) {
         low = std::min(low, parameter(cell, "phi2", file));
         high = std::max(high, parameter(cell, "phi2", file));
     }
-    const ModelScene base = load_model_scene(scene, {}, {}, {});
     Polyline hopf;
     for (double phi2 = low; phi2 <= high + 1e-9; phi2 += kPhi2Step)
         add_model_column(figure, base, phi2, hopf);
@@ -178,10 +175,10 @@ SweepLineFigure sweep_line_of(const std::vector<CellResult>& cells, const std::s
     return figure;
 }
 
-void save_sweep_figure(const std::string& path, const std::string& results_h5,
-                       const std::string& model_scene, FigureSize size) {
+WrittenFigure save_sweep_figure(const std::string& path, const std::string& results_h5,
+                                const std::string& model_scene, std::optional<FigureSize> size,
+                                const ModelReader& read_model) {
     const std::vector<CellResult> cells = cells_of(results_h5);
-    const bool own_size = size.width_pt == 0;
     const std::vector<std::string> varying = varying_axes(cells);
     if (varying.size() < 2) {
         if (!model_scene.empty())
@@ -190,20 +187,23 @@ void save_sweep_figure(const std::string& path, const std::string& results_h5,
         const std::string key =
             varying.empty() ? cells.front().parameters.front().first : varying.front();
         save_sweep_line_figure(path, sweep_line_of(cells, key, results_h5),
-                               own_size ? FigureSize{612, 432} : size);
-        return;
+                               size.value_or(FigureSize{612, 432}));
+    } else {
+        save_phase_figure(path, phase_figure_of(results_h5, model_scene, read_model),
+                          size.value_or(FigureSize{612, 540}));
     }
-    save_phase_figure(path, phase_figure_of(results_h5, model_scene),
-                      own_size ? FigureSize{612, 540} : size);
+    return {path, ""};
 }
 
-PhaseFigure phase_figure_of(const std::string& results_h5, const std::string& model_scene) {
+PhaseFigure phase_figure_of(const std::string& results_h5, const std::string& model_scene,
+                            const ModelReader& read_model) {
     const std::vector<CellResult> cells = cells_of(results_h5);
     PhaseFigure figure;
     add_simulation(figure, cells, results_h5);
-    add_model(figure, cells, model_scene.empty() ? results_scene(results_h5) : model_scene,
+    add_model(figure, cells,
+              read_model(model_scene.empty() ? results_scene(results_h5) : model_scene),
               results_h5);
     return figure;
 }
 
-} // namespace granclock::cli
+} // namespace granclock

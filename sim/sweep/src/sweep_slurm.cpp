@@ -1,8 +1,6 @@
-// A sweep as one Slurm job array: one array task per point left, each running
-// `granclock sweep SWEEP.toml --point K`; --status reads the queue and the points'
-// outcome files, and gathers the table once no task is left.
-#include "sweep_commands.hpp"
-#include "text_format.hpp"
+// A sweep as one Slurm job array: one array task per point left; the status reads the
+// queue and the points' outcome files, and gathers the table once no task is left.
+#include "granclock/sweep_executors.hpp"
 
 #include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
@@ -16,7 +14,7 @@
 #include <map>
 #include <sstream>
 
-namespace granclock::cli {
+namespace granclock {
 namespace {
 
 namespace fs = std::filesystem;
@@ -86,9 +84,39 @@ std::map<int, std::string> queued_tasks(const std::string& job) {
     return tasks;
 }
 
+// Without a submitted array: the points with an outcome, the table of those gathered.
+SweepStatus local_status(const Sweep& sweep) {
+    SweepStatus status;
+    for (const auto& point : sweep.points)
+        if (const auto result = read_point_result(point_result_path(sweep, point)))
+            (result->ok ? status.done : status.failed) += 1;
+    status.unfinished = static_cast<int>(sweep.points.size()) - status.done - status.failed;
+    if (status.done + status.failed == 0) return status;
+    gather_results(sweep);
+    status.gathered = true;
+    return status;
+}
+
+// Tasks that left the queue without an outcome (a time limit, a node failure) get a
+// failed one that names their log.
+void record_lost_tasks(const Sweep& sweep, const std::string& job) {
+    for (const auto& point : sweep.points) {
+        const std::string path = point_result_path(sweep, point);
+        if (read_point_result(path)) continue;
+        PointResult result;
+        result.index = point.index;
+        result.name = point.name;
+        result.exit_status = 1;
+        result.message = "the Slurm task ended without an outcome (see " + sweep.folder +
+                         "/logs/slurm-" + job + "_" + std::to_string(point.index) + ".log)";
+        write_point_result(path, result);
+    }
+}
+
 } // namespace
 
-std::string slurm_job_script(const Sweep& sweep, const SlurmOptions& options) {
+std::string slurm_job_script(const Sweep& sweep, const SlurmOptions& options,
+                             const std::string& executable) {
     const std::vector<int> points = points_to_run(sweep);
     if (points.empty())
         throw InputError(sweep.file + ": every point has an outcome already; nothing to submit");
@@ -105,14 +133,15 @@ std::string slurm_job_script(const Sweep& sweep, const SlurmOptions& options) {
         script << "#SBATCH " << extra << "\n";
     // The sweep file names its folder relative to where it was submitted from.
     script << "cd " << quoted(fs::current_path().string()) << "\n"
-           << "exec " << quoted(own_executable()) << " sweep " << quoted(sweep.file) << " --folder "
+           << "exec " << quoted(executable) << " sweep " << quoted(sweep.file) << " --folder "
            << quoted(sweep.folder) << " --point \"$SLURM_ARRAY_TASK_ID\"\n";
     return script.str();
 }
 
-int submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options) {
+SlurmSubmission submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options,
+                                   const std::string& executable) {
     const std::string script_path = sweep.folder + "/slurm/job.sh";
-    const std::string script = slurm_job_script(sweep, options);
+    const std::string script = slurm_job_script(sweep, options, executable);
     write_atomically(script_path,
                      [&](const std::string& partial) { std::ofstream(partial) << script; });
     fs::create_directories(sweep.folder + "/logs"); // Slurm makes no folders for its logs
@@ -123,50 +152,30 @@ int submit_slurm_sweep(const Sweep& sweep, const SlurmOptions& options) {
         throw RunError("sbatch " + script_path + " failed: " + trimmed(sbatch.output));
     write_atomically(job_id_path(sweep),
                      [&](const std::string& partial) { std::ofstream(partial) << job << "\n"; });
-    std::printf("granclock: submitted job array %s (%s); follow it with: granclock sweep "
-                "%s --status\n",
-                job.c_str(),
-                count_of(static_cast<long long>(points_to_run(sweep).size()), "task").c_str(),
-                sweep.file.c_str());
-    return 0;
+    return {job, points_to_run(sweep).size()};
 }
 
-int slurm_sweep_status(const Sweep& sweep) {
+SweepStatus sweep_status(const Sweep& sweep) {
     std::ifstream in(job_id_path(sweep));
-    std::string job;
-    if (!(in >> job)) return local_sweep_status(sweep);
-    const std::map<int, std::string> queued = queued_tasks(job);
-    int done = 0, failed = 0, running = 0, pending = 0, lost = 0;
+    SweepStatus status;
+    if (!(in >> status.job)) return local_status(sweep);
+    const std::map<int, std::string> queued = queued_tasks(status.job);
     for (const auto& point : sweep.points) {
         const auto result = read_point_result(point_result_path(sweep, point));
         const auto task = queued.find(point.index);
         if (task != queued.end()) {
-            (task->second == "RUNNING" ? running : pending) += 1;
+            (task->second == "RUNNING" ? status.running : status.pending) += 1;
         } else if (result) {
-            (result->ok ? done : failed) += 1;
+            (result->ok ? status.done : status.failed) += 1;
         } else {
-            ++lost; // not queued, no outcome: the task ended before it wrote one
+            ++status.unfinished; // not queued, no outcome: the task ended before it wrote one
         }
     }
-    std::printf("sweep %s, job %s: %d done, %d running, %d pending, %d failed, %d without an "
-                "outcome\n",
-                sweep.file.c_str(), job.c_str(), done, running, pending, failed, lost);
-    if (running + pending > 0) return 0;
-    for (const auto& point : sweep.points) {
-        const std::string path = point_result_path(sweep, point);
-        if (read_point_result(path)) continue;
-        PointResult result;
-        result.index = point.index;
-        result.name = point.name;
-        result.exit_status = 1;
-        result.message = "the Slurm task ended without an outcome (see " + sweep.folder +
-                         "/logs/slurm-" + job + "_" + std::to_string(point.index) + ".log)";
-        write_point_result(path, result);
-    }
+    if (status.running + status.pending > 0) return status;
+    record_lost_tasks(sweep, status.job);
     gather_results(sweep);
-    std::printf("granclock: the array is done; table in %s/results.h5 and results.csv\n",
-                sweep.folder.c_str());
-    return failed + lost > 0 ? 1 : 0;
+    status.gathered = true;
+    return status;
 }
 
-} // namespace granclock::cli
+} // namespace granclock

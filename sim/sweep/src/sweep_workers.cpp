@@ -1,6 +1,6 @@
 // The local pool of a sweep: one process per point, at most `jobs` at a time, so that a
 // crash or a kill takes only its point down; that point is recorded as failed.
-#include "sweep_commands.hpp"
+#include "granclock/sweep_executors.hpp"
 
 #include "granclock/atomic_file.hpp"
 #include "granclock/errors.hpp"
@@ -16,34 +16,24 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 
-namespace granclock::cli {
+namespace granclock {
 namespace {
 
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// Starts `granclock sweep FILE --point K` (with `--continue-to T` for a continuation)
-// with its output in the point's log. The worker dies with the sweep (a sweep killed
-// outright leaves no orphans running on).
-pid_t start_worker(const Sweep& sweep, const PointTask& task) {
-    const int index = task.point;
-    const SweepPoint& point_of_sweep = sweep.points[static_cast<std::size_t>(index)];
-    const std::string log = point_log_path(sweep, point_of_sweep);
+// Starts the worker of `task` with its output in the point's log. The worker dies with
+// the sweep (a sweep killed outright leaves no orphans running on).
+pid_t start_worker(const Sweep& sweep, const PointTask& task, const std::string& executable) {
+    const SweepPoint& point = sweep.points[static_cast<std::size_t>(task.point)];
+    const std::string log = point_log_path(sweep, point);
     make_parent_folders(log);
-    discard_file(point_result_path(sweep, point_of_sweep)); // a failed outcome of an earlier try
-    const std::string exe = own_executable(), point = std::to_string(index);
-    std::vector<std::string> args = {exe,          "sweep",   sweep.file, "--folder",
-                                     sweep.folder, "--point", point};
-    if (task.continue_to > 0) {
-        char duration[32];
-        std::snprintf(duration, sizeof duration, "%.17g", task.continue_to);
-        args.insert(args.end(), {"--continue-to", duration});
-    }
+    discard_file(point_result_path(sweep, point)); // a failed outcome of an earlier try
+    std::vector<std::string> args = worker_command(sweep, executable, task);
     std::vector<char*> argv;
     for (std::string& arg : args)
         argv.push_back(arg.data());
@@ -60,7 +50,7 @@ pid_t start_worker(const Sweep& sweep, const PointTask& task) {
         dup2(fd, STDERR_FILENO);
         close(fd);
     }
-    execv(exe.c_str(), argv.data());
+    execv(executable.c_str(), argv.data());
     _exit(127);
 }
 
@@ -90,17 +80,30 @@ void record_lost_worker(const Sweep& sweep, int index, int status) {
     write_point_result(point_result_path(sweep, point), result);
 }
 
+// The outcome a finished worker left; for a worker lost without one, a failed one
+// recorded (none while stopping: a stopped worker saved its run to resume).
+std::optional<PointResult> outcome_of(const Sweep& sweep, int index, int status, bool stopping) {
+    const std::string path =
+        point_result_path(sweep, sweep.points[static_cast<std::size_t>(index)]);
+    auto result = read_point_result(path);
+    if (!result && !stopping) {
+        record_lost_worker(sweep, index, status);
+        result = read_point_result(path);
+    }
+    return result;
+}
+
 class ProgressLine {
   public:
-    ProgressLine(const Sweep& sweep, int jobs, bool quiet)
-        : sweep_(sweep), jobs_(jobs), quiet_(quiet), terminal_(isatty(STDERR_FILENO)) {}
+    ProgressLine(const Sweep& sweep, const WorkerPool& pool) : sweep_(sweep), pool_(pool) {}
 
     void finished_one(double seconds) { ++finished_, wall_ += seconds; }
 
-    // "done, running, failed, left and time left" on stderr and in progress.txt.
+    // "done, running, failed, left and time left" in progress.txt and to the pool's
+    // on_progress.
     void show(int done, int running, int failed, int left) {
         const double per_point = finished_ > 0 ? wall_ / finished_ : 0;
-        const double seconds_left = per_point * (left + 0.5 * running) / jobs_;
+        const double seconds_left = per_point * (left + 0.5 * running) / pool_.jobs;
         char line[200];
         std::snprintf(
             line, sizeof line, "sweep %s: %d done, %d running, %d failed, %d left; %s",
@@ -113,27 +116,18 @@ class ProgressLine {
         write_atomically(sweep_.folder + "/progress.txt", [&](const std::string& partial) {
             std::ofstream(partial) << line << "\n";
         });
-        if (quiet_) return;
-        std::fprintf(stderr, terminal_ ? "\r%s   " : "%s\n", line);
-    }
-    void done() {
-        if (!quiet_ && terminal_) std::fprintf(stderr, "\n");
+        if (pool_.on_progress) pool_.on_progress(last_);
     }
 
   private:
     const Sweep& sweep_;
-    int jobs_;
-    bool quiet_, terminal_;
+    const WorkerPool& pool_;
     int finished_ = 0;
     double wall_ = 0;
     std::string last_;
 };
 
 } // namespace
-
-std::string own_executable() {
-    return fs::read_symlink("/proc/self/exe").string();
-}
 
 std::vector<int> points_to_run(const Sweep& sweep) {
     std::vector<int> out;
@@ -150,30 +144,30 @@ std::size_t gather_results(const Sweep& sweep) {
     return results.size();
 }
 
-int local_sweep_status(const Sweep& sweep) {
-    int done = 0, failed = 0;
-    for (const auto& point : sweep.points)
-        if (const auto result = read_point_result(point_result_path(sweep, point)))
-            (result->ok ? done : failed) += 1;
-    const int left = static_cast<int>(sweep.points.size()) - done - failed;
-    std::printf("sweep %s: %d done, %d failed, %d without an outcome (running or left)\n",
-                sweep.file.c_str(), done, failed, left);
-    if (done + failed > 0) {
-        gather_results(sweep);
-        std::printf("granclock: table of the points done so far in %s/results.h5 and "
-                    "results.csv\n",
-                    sweep.folder.c_str());
+std::vector<std::string> worker_command(const Sweep& sweep, const std::string& executable,
+                                        const PointTask& task) {
+    std::vector<std::string> args = {executable,
+                                     "sweep",
+                                     sweep.file,
+                                     "--folder",
+                                     sweep.folder,
+                                     "--point",
+                                     std::to_string(task.point)};
+    if (task.continue_to > 0) {
+        char duration[32];
+        std::snprintf(duration, sizeof duration, "%.17g", task.continue_to);
+        args.insert(args.end(), {"--continue-to", duration});
     }
-    return 0;
+    return args;
 }
 
-WorkersEnd run_workers(const Sweep& sweep, const std::vector<PointTask>& tasks, int jobs,
-                       bool quiet) {
+WorkersEnd run_workers(const Sweep& sweep, const std::vector<PointTask>& tasks,
+                       const WorkerPool& pool) {
     const int total = static_cast<int>(tasks.size());
     int failed = 0;
     std::size_t next = 0;
     std::map<pid_t, std::pair<int, Clock::time_point>> running; // pid -> point, start
-    ProgressLine progress(sweep, jobs, quiet);
+    ProgressLine progress(sweep, pool);
     const InterruptGuard interrupt_guard;
     bool stopping = false;
     const auto show_progress = [&] {
@@ -186,8 +180,10 @@ WorkersEnd run_workers(const Sweep& sweep, const std::vector<PointTask>& tasks, 
             for (const auto& [pid, point] : running)
                 kill(pid, SIGTERM);
         }
-        while (!stopping && next < tasks.size() && static_cast<int>(running.size()) < jobs)
-            running[start_worker(sweep, tasks[next])] = {tasks[next].point, Clock::now()}, ++next;
+        for (; !stopping && next < tasks.size() && static_cast<int>(running.size()) < pool.jobs;
+             ++next)
+            running[start_worker(sweep, tasks[next], pool.executable)] = {tasks[next].point,
+                                                                          Clock::now()};
         int status = 0;
         const pid_t pid = waitpid(-1, &status, WNOHANG);
         if (pid <= 0) {
@@ -197,33 +193,13 @@ WorkersEnd run_workers(const Sweep& sweep, const std::vector<PointTask>& tasks, 
         }
         const auto [index, start] = running.at(pid);
         running.erase(pid);
-        const SweepPoint& point = sweep.points[static_cast<std::size_t>(index)];
-        auto result = read_point_result(point_result_path(sweep, point));
-        if (!result && !stopping) {
-            record_lost_worker(sweep, index, status);
-            result = read_point_result(point_result_path(sweep, point));
-        }
+        const auto result = outcome_of(sweep, index, status, stopping);
         if (result && !result->ok) ++failed;
         if (result)
             progress.finished_one(std::chrono::duration<double>(Clock::now() - start).count());
     }
     show_progress();
-    progress.done();
     return {failed, stopping};
 }
 
-int run_local_sweep(const Sweep& sweep, int jobs, bool quiet) {
-    std::vector<PointTask> tasks;
-    for (int index : points_to_run(sweep))
-        tasks.push_back({index, 0});
-    const WorkersEnd end = run_workers(sweep, tasks, jobs, quiet);
-    const std::size_t gathered = gather_results(sweep);
-    if (!quiet)
-        std::printf("granclock: sweep %s: %zu of %zu points have an outcome, %d failed; table in "
-                    "%s/results.h5 and results.csv\n",
-                    sweep.file.c_str(), gathered, sweep.points.size(), end.failed,
-                    sweep.folder.c_str());
-    return end.stopped || end.failed > 0 ? 1 : 0;
-}
-
-} // namespace granclock::cli
+} // namespace granclock
