@@ -1,5 +1,6 @@
 # One library per concern; each has a small public header under include/granclock/.
 add_subdirectory(system)   # plain physical description shared by all (header only)
+add_subdirectory(drive)    # the floor drives: their keys, checks and derived values
 add_subdirectory(scene)    # TOML scenes -> System, with key checking and --set overrides
 add_subdirectory(engine)   # the event-driven simulator
 add_subdirectory(files)    # outputs written under a temporary name, renamed when complete

@@ -4,6 +4,7 @@
 #include "granclock/capture.hpp"
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
+#include "granclock/scene_keys.hpp"
 #include "granclock/scene_reader.hpp"
 #include "granclock/simulator.hpp"
 
@@ -56,7 +57,7 @@ PreparedRun prepare(const std::string& scene_path, std::vector<std::string> sets
     reader.finish();
     header.program_version = "accuracy bench";
     header.scene_source = reader.source();
-    header.scene_text = reader.resolved_text();
+    header.scene_text = resolved_scene_text(reader, header.scene);
     PreparedRun prepared{Run::create(std::move(header), run_file), media.size()};
     for (auto& sampler : media)
         prepared.run.add_sampler(std::move(sampler));

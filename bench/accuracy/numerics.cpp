@@ -3,6 +3,7 @@
 
 #include "convergence.hpp"
 
+#include "granclock/drives.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/simulator.hpp"
 
@@ -30,8 +31,7 @@ std::string number(const char* format, double value) {
 
 Scene elastic_fixed_floor(Scene scene) {
     scene.system.restitution.particle = scene.system.restitution.wall = 1;
-    scene.system.drive.kind = DriveKind::ZeroAmplitude;
-    scene.system.drive.vb = 0;
+    scene.system.drive = make_drive(DriveKind::ZeroAmplitude, {{DriveValue::Vb, 0}});
     return scene;
 }
 
@@ -192,22 +192,20 @@ void observe(const Simulator::CollisionRecord& record, void* user) {
 std::string contact_residuals(const Scene& scene, double events) {
     struct Case {
         const char* label;
-        DriveKind kind;
-        double vb, amplitude;
+        Drive drive;
     };
     // The scene's own floor, and the two moving floors at the centre of their windows.
-    const Case cases[] = {{"scene's drive", scene.system.drive.kind, scene.system.drive.vb,
-                           scene.system.drive.amplitude},
-                          {"saw-tooth A = 1, V_b = 0.50", DriveKind::SawTooth, 0.50, 1.0},
-                          {"sinusoidal A = 1, V_b = 0.85", DriveKind::Sinusoidal, 0.85, 1.0}};
+    const auto moving = [](DriveKind kind, double vb) {
+        return make_drive(kind, {{DriveValue::Vb, vb}, {DriveValue::Amplitude, 1.0}});
+    };
+    const Case cases[] = {{"scene's drive", scene.system.drive},
+                          {"saw-tooth A = 1, V_b = 0.50", moving(DriveKind::SawTooth, 0.50)},
+                          {"sinusoidal A = 1, V_b = 0.85", moving(DriveKind::Sinusoidal, 0.85)}};
     std::string table = "| drive | contact | contacts | max \\|d - d_c\\| | rms |\n"
                         "|---|---|---|---|---|\n";
     for (const Case& c : cases) {
         Scene s = scene;
-        s.system.drive.kind = c.kind;
-        s.system.drive.vb = c.vb;
-        s.system.drive.amplitude = c.amplitude;
-        s.system.drive.frequency = 0;
+        s.system.drive = c.drive;
         Simulator sim(s.system, s.engine, s.initial);
         sim.advance_to(500); // past the first settling
         Residuals residuals;

@@ -164,7 +164,7 @@ void report_scaling(std::uint64_t events, double warmup, const std::string& labe
     double base_cost = 0;
     for (int n : {400, 4000, 40000}) {
         Scene scaled = scaled_scene(n);
-        scaled.system.drive.vb = vb;
+        scaled.system.drive.set(DriveValue::Vb, vb);
         Simulator big(scaled.system, scaled.engine, scaled.initial);
         big.advance_to(warmup);
         const Rates rates = measure(big, events, 3);
@@ -217,7 +217,7 @@ void run_parts(bool quick, const char* only) {
     const Scene scene = scene_with({});
     if (wanted(only, "default")) {
         std::printf("scene: %s (N = %d, V_b = %.2f)\n", scene.name.c_str(),
-                    scene.system.particle_count(), scene.system.drive.vb);
+                    scene.system.particle_count(), scene.system.drive.vb());
         report_scene("", scene, warmup, events, repeats, true);
     }
     // The same spheres clustered (ASC at V_b = 0.40): a dense, collisional state.
@@ -235,7 +235,7 @@ void run_parts(bool quick, const char* only) {
                             "small.count=300", "large.count=100"});
             report_scene(label.c_str(), thermal, warmup, events, repeats, false);
         }
-    if (wanted(only, "scaling")) report_scaling(events, warmup, "", scene.system.drive.vb);
+    if (wanted(only, "scaling")) report_scaling(events, warmup, "", scene.system.drive.vb());
     if (wanted(only, "scaling-clustered"))
         report_scaling(events, quick ? 500.0 : 2000.0, "clustered_", 0.40);
     if (wanted(only, "cells")) report_cell_sizes(events / 2, warmup);

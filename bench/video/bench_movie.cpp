@@ -107,7 +107,7 @@ struct Setup {
 };
 
 Caption caption_at(double t) {
-    return {t, 0.72, 19, 400, "OSC"};
+    return {t, "<i>V</i><sub>b</sub> = 0.72", 19, 400, "OSC"};
 }
 
 // Every worker gets its own view image and composer.

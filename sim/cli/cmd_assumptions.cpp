@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 
+#include "granclock/drives.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
 #include "granclock/gas_profiles.hpp"
@@ -228,9 +229,9 @@ void print_outflow(const Checked& c) {
 
 void print_text(const AssumptionArgs& a, const Checked& c) {
     const System& system = c.header->scene.system;
-    std::printf("%s: V_b %.3g, t in [%.0f, %.0f], %zu profile samples; errors from %d batches "
+    std::printf("%s: %s, t in [%.0f, %.0f], %zu profile samples; errors from %d batches "
                 "of %.0f time units\n",
-                a.run.c_str(), system.drive.vb, c.from, c.to, c.pools.samples, a.batches,
+                a.run.c_str(), describe_drive(system.drive, "%.3g").c_str(), c.from, c.to, c.pools.samples, a.batches,
                 c.pools.batch_time);
     print_equipartition(c.check);
     print_barometric(c.check);
@@ -244,6 +245,12 @@ void print_text(const AssumptionArgs& a, const Checked& c) {
 // NaN (an empty bin's temperature) as null, which JSON has.
 json number_or_null(double x) {
     return std::isfinite(x) ? json(x) : json(nullptr);
+}
+
+// A thermal floor has no V_b.
+json vb_or_null(const Drive& drive) {
+    const auto vb = drive.speed_scale();
+    return vb ? json(*vb) : json(nullptr);
 }
 
 json to_json(const Estimate& e) {
@@ -317,7 +324,7 @@ json report(const AssumptionArgs& a, const Checked& c) {
                            {"bins", row.scale.bins}});
     return {
         {"run", a.run},
-        {"vb", c.header->scene.system.drive.vb},
+        {"vb", vb_or_null(c.header->scene.system.drive)},
         {"from", c.from},
         {"to", c.to},
         {"samples", c.pools.samples},
@@ -374,10 +381,9 @@ void save_plot(const AssumptionArgs& a, const Checked& c) {
                                                       "barometric, " + species));
         }
     }
-    char title[96];
-    std::snprintf(title, sizeof title, "<i>V</i><sub>b</sub> = %.3g, t in [%.0f, %.0f]",
-                  system.drive.vb, c.from, c.to);
-    plot.title = title;
+    char times[64];
+    std::snprintf(times, sizeof times, ", t in [%.0f, %.0f]", c.from, c.to);
+    plot.title = describe_drive(system.drive, "%.3g", TextStyle::Markup) + times;
     save_loglog_plot(a.plot, plot);
     std::fprintf(stderr, "granclock: wrote %s\n", a.plot.c_str());
 }

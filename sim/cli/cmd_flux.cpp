@@ -54,7 +54,7 @@ Measured measure(const FluxArgs& a) {
     const auto crossings = run.crossings();
     const flux::FluxModel model(flux::parameters_of(run.header().scene.system));
     Measured m;
-    m.vb = run.header().scene.system.drive.vb;
+    m.vb = 0.5 * model.parameters().floor_speed; // V_b, in units of sqrt(4 g r1)
     m.D = model.parameters().D;
     m.mean = measure_hole_flux(counts.front(), crossings, from, end);
     m.bins = bin_outflow(counts.front(), crossings, from, end, {a.small_bin, a.large_bin},

@@ -11,6 +11,7 @@
 #include "granclock/interrupt.hpp"
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
+#include "granclock/scene_keys.hpp"
 
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -137,13 +138,14 @@ Run prepare_new(const RunFlags& flags, std::vector<std::unique_ptr<Sampler>>& me
                              : SceneReader::from_file(flags.scene, flags.sets);
     RunHeader header;
     header.scene = read_scene(reader);
+    // The scene's own name: the run's (with its --set keys) is the file's scene_name.
+    header.scene_text = resolved_scene_text(reader, header.scene);
     header.scene.name = run_name(header.scene.name, flags.sets);
     media = make_run_media(reader, header.scene, flags.media, 0);
-    reader.skip("model"); // the flux model's (granclock model); a run does not read it
+    skip_other_tables(reader, "model"); // the flux model's (granclock model)
     reader.finish();
     header.program_version = GRANCLOCK_VERSION;
     header.scene_source = reader.source();
-    header.scene_text = reader.resolved_text();
     const std::string path = run_path(flags, header.scene);
     require_separate_outputs({{"scene", flags.scene}},
                              {{"--out", path}, {"--movie", flags.media.movie_file}});

@@ -17,6 +17,7 @@ void register_export(CLI::App& app, Command& chosen);
 void register_flux(CLI::App& app, Command& chosen);
 void register_assumptions(CLI::App& app, Command& chosen);
 void register_sweep(CLI::App& app, Command& chosen);
+void register_keys(CLI::App& app, Command& chosen);
 #ifdef GRANCLOCK_WITH_RENDER
 void register_render(CLI::App& app, Command& chosen); // render, check-frame
 void register_plot(CLI::App& app, Command& chosen);

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
     cli::register_flux(app, chosen);
     cli::register_assumptions(app, chosen);
     cli::register_sweep(app, chosen);
+    cli::register_keys(app, chosen);
 #ifdef GRANCLOCK_WITH_RENDER
     cli::register_render(app, chosen);
     cli::register_plot(app, chosen);

@@ -2,6 +2,8 @@
 // scene that asks for pictures is told so.
 #include "run_media.hpp"
 
+#include "granclock/scene_keys.hpp"
+
 namespace granclock::cli {
 
 std::vector<std::unique_ptr<Sampler>> make_run_media(SceneReader& reader, const Scene&,
@@ -14,7 +16,9 @@ std::vector<std::unique_ptr<Sampler>> make_run_media(SceneReader& reader, const 
     const auto switched_off = [&](const std::string& table) {
         return (table == "movie" && flags.no_movie) || (table == "stills" && flags.no_stills);
     };
-    for (const char* table : {"movie", "stills", "camera", "colours"}) {
+    for (const OtherTable& picture : other_tables()) {
+        const std::string table(picture.table);
+        if (picture.owner != "pictures") continue;
         if (switched_off(table)) {
             reader.skip(table);
             continue;

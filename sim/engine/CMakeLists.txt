@@ -1,6 +1,6 @@
 add_library(granclock_engine src/simulator.cpp src/geometry.cpp src/polynomial.cpp src/placement.cpp
             src/state_check.cpp
-                             src/drives/drive_table.cpp src/drives/zero_amplitude.cpp
+                             src/drives/floor_factory.cpp src/drives/zero_amplitude.cpp
                              src/drives/saw_tooth.cpp src/drives/thermal.cpp
                              src/drives/sinusoidal.cpp src/drives/triangle.cpp
                              src/drives/piecewise_linear.cpp)

@@ -16,6 +16,7 @@ add_library(granclock_flux src/model.cpp src/integrate.cpp src/attractor.cpp src
                            $<TARGET_OBJECTS:granclock_flux_stiff>)
 target_include_directories(granclock_flux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granclock_flux PUBLIC granclock_system granclock_scene nlohmann_json::nlohmann_json
+                                     granclock_drive
                                      PRIVATE Boost::boost Eigen3::Eigen granclock_hdf5
                                              granclock_files)
 granclock_warnings(granclock_flux)

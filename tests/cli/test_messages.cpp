@@ -127,3 +127,14 @@ TEST_CASE("export --counts writes the count series as CSV, under a temporary nam
     CHECK(run_granclock("export '" + ci_run() + "' --counts '" + in_scratch("c.txt") + "'")
               .exit_code == 2);
 }
+
+TEST_CASE("granclock keys prints the scene schema's table and the other parts' tables",
+          "[cli][schema]") {
+    const Result r = run_granclock("keys");
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("| key | default | allowed | meaning |") &&
+                          Contains("| `container.hole_center_y` | container.depth / 2 |") &&
+                          Contains("| `drive.vb` | 0.72 | [0, 100] (zero-amplitude)") &&
+                          Contains("[camera]: docs/rendering.md") &&
+                          Contains("[model]: docs/flux-model.md"));
+}

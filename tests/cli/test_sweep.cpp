@@ -83,7 +83,7 @@ TEST_CASE("a sweep writes one run file and one table row per point", "[cli][swee
     for (std::size_t k = 1; k < rows.size(); ++k) {
         const std::string name = rows[k][static_cast<std::size_t>(column("name"))];
         const RunReader run(folder + "/runs/" + name + ".h5");
-        CHECK(run.header().scene.system.drive.vb ==
+        CHECK(run.header().scene.system.drive.vb() ==
               std::stod(rows[k][static_cast<std::size_t>(column("drive.vb"))]));
         CHECK(run.checkpoint().stats.total() ==
               std::stoull(rows[k][static_cast<std::size_t>(column("events"))]));

@@ -4,6 +4,7 @@
 #include "granclock/export.hpp"
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
+#include "granclock/scene_keys.hpp"
 
 #include "scratch_folder.hpp"
 
@@ -33,7 +34,7 @@ std::string make_run(const Scratch& scratch) {
     RunHeader header;
     header.scene = read_scene(reader);
     reader.finish();
-    header.scene_text = reader.resolved_text();
+    header.scene_text = resolved_scene_text(reader, header.scene);
     header.program_version = "test";
     const std::string path = scratch.file("run.h5");
     Run run = Run::create(header, path);

@@ -1,6 +1,7 @@
 // The flux function against the paper's formulas (docs/physics.md), the Jacobian
 // against finite differences, the fixed points against the model's symmetries, and the
 // input checks.
+#include "granclock/drives.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
 
@@ -165,7 +166,7 @@ TEST_CASE("fixed points: O always, zero residual, closed under n -> 1 - n", "[fl
 
 TEST_CASE("D follows from the drive, and v_b from an imposed D", "[flux]") {
     System s;
-    s.drive.vb = 0.72;
+    s.drive = make_drive(DriveKind::ZeroAmplitude, {{DriveValue::Vb, 0.72}});
     const Parameters p = parameters_of(s);
     const double q = 1 - 0.9 * 0.9;
     CHECK(p.D == Approx(16 * std::numbers::pi * 35 * q * q / (1.44 * 1.44)).epsilon(1e-12));
@@ -187,8 +188,8 @@ TEST_CASE("bad input gets a clear error", "[flux]") {
     CHECK_THROWS_AS(parameters_of(s, 0.0), InputError);
     CHECK_THROWS_AS(parameters_of(s, {}, -1.0), InputError);
     CHECK_THROWS_WITH(parameters_of(s, -3.0), Catch::Contains("--D"));
-    // A thermal floor has no V_b: its drive.vb default is not taken for one.
-    s.drive.kind = DriveKind::Thermal;
+    // A thermal floor has no V_b to take.
+    s.drive = make_drive(DriveKind::Thermal);
     CHECK_THROWS_WITH(parameters_of(s), Catch::Contains("thermal") && Catch::Contains("--vb"));
     CHECK(parameters_of(s, {}, 0.5).floor_speed == 1.0);
     CHECK(parameters_of(s, 144.0).D == 144.0);

@@ -2,6 +2,7 @@
 // what is written, and a run stopped on request continues bit for bit.
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
+#include "granclock/scene_keys.hpp"
 
 #include "scratch_folder.hpp"
 
@@ -24,7 +25,7 @@ RunHeader header_for(const std::vector<std::string>& sets) {
     RunHeader header;
     header.scene = read_scene(reader);
     reader.finish();
-    header.scene_text = reader.resolved_text();
+    header.scene_text = resolved_scene_text(reader, header.scene);
     header.scene_source = reader.source();
     header.program_version = "test";
     return header;

@@ -140,8 +140,8 @@ TEST_CASE("the reader gives back the header that was written", "[runfile]") {
     CHECK(a.system.species[kLarge].radius == b.system.species[kLarge].radius);
     CHECK(a.system.species[kLarge].count == b.system.species[kLarge].count);
     CHECK(a.system.restitution.contact_duration == b.system.restitution.contact_duration);
-    CHECK(a.system.drive.kind == DriveKind::SawTooth);
-    CHECK(a.system.drive.amplitude == b.system.drive.amplitude);
+    CHECK(a.system.drive.kind() == DriveKind::SawTooth);
+    CHECK(a.system.drive.amplitude() == b.system.drive.amplitude());
     CHECK(a.system.gravity == b.system.gravity);
     CHECK(a.initial.seed == b.initial.seed);
     CHECK(a.outputs.file == b.outputs.file);

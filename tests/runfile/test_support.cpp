@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include "granclock/scene_keys.hpp"
+
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -69,8 +71,8 @@ RunHeader make_header(const std::string& scene_text) {
     RunHeader header;
     header.program_version = "0.1.0-test";
     header.scene_source = "test-scene.toml";
-    header.scene_text = reader.resolved_text();
     header.scene = read_scene(reader);
+    header.scene_text = resolved_scene_text(reader, header.scene);
     // Large spheres spread among the small ones, so that a mixed-up order would show.
     const auto& species = header.scene.system.species;
     const int large = species[kLarge].count, total = species[kSmall].count + large;

@@ -76,7 +76,7 @@ inline double floor_rule_departure(const System& system, double e, double v, dou
         return speed < floor_speed ? (1 + coefficient) * floor_speed - coefficient * speed : speed;
     };
     double worst = std::abs(v_after - bounce(e, u, v));
-    if (system.drive.kind != DriveKind::Triangle) return worst;
+    if (system.drive.kind() != DriveKind::Triangle) return worst;
     const double falling = bounce(e, -u, v);
     const double follow_up = system.restitution.contact_duration > 0 ? 1 : system.restitution.wall;
     for (const double candidate : {falling, bounce(follow_up, u, falling)})

@@ -586,7 +586,8 @@ TEST_CASE("a saw-tooth of amplitude 1e-6 drives a ball to the zero-amplitude fix
     // it by at most A.
     const double e = 0.5, amplitude = 1e-6;
     System system = plain_system(1, e);
-    system.drive = {DriveKind::SawTooth, 0.72, amplitude, 1.0};
+    system.drive = make_drive(DriveKind::SawTooth,
+                              {{DriveValue::Vb, 0.72}, {DriveValue::Amplitude, amplitude}});
     Simulator sim = one_ball(system, {10, 25, 5}, {0, 0, 0});
     const double v_star = system.drive.floor_speed() * (1 + e) / (1 - e);
     for (int hit = 0; hit < 60; ++hit) {
@@ -667,14 +668,15 @@ TEST_CASE("a run resumed at t = 1e9 flies as precisely as one at t = 0", "[extre
     // saw-tooth's period (0.5) divides 1e9, so its phase is the same at both.
     System fixed = plain_system(1, 1);
     System saw_tooth = plain_system(1, 0.8);
-    saw_tooth.drive = {DriveKind::SawTooth, 0.5, 0.5, 1.0};
+    saw_tooth.drive =
+        make_drive(DriveKind::SawTooth, {{DriveValue::Vb, 0.5}, {DriveValue::Amplitude, 0.5}});
     for (System system : {fixed, saw_tooth}) {
         system.species[kSmall].count = 3;
         system.species[kLarge].count = 0;
         const double t0 = 1e9;
         Simulator late(system, {}, three_balls_at(t0));
         Simulator early(system, {}, three_balls_at(0));
-        INFO(drive_info(system.drive.kind).name);
+        INFO(drive_info(system.drive.kind()).name);
         for (const double t : {0.25, 13.5, 137.75, 1000.125}) {
             late.advance_to(t0 + t);
             early.advance_to(t);
@@ -687,7 +689,7 @@ TEST_CASE("a run resumed at t = 1e9 flies as precisely as one at t = 0", "[extre
                     CHECK(late.velocity_of(i)[d] == within(early.velocity_of(i)[d], 1e-12));
                 }
             CHECK(late.floor_height() == within(early.floor_height(), 1e-12));
-            if (system.drive.kind == DriveKind::ZeroAmplitude)
+            if (system.drive.kind() == DriveKind::ZeroAmplitude)
                 CHECK(late.position_of(0)[2] - 1 == within(ElasticBounce{20}.height(t), 1e-9));
         }
         CHECK(late.stats().of(EventType::HoleEdge) + late.stats().of(EventType::DividerFace) > 0);

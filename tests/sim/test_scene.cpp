@@ -1,5 +1,6 @@
 // Scenes: every bad key is refused with the file, the key and what is allowed.
 #include "granclock/scene.hpp"
+#include "granclock/scene_keys.hpp"
 #include "granclock/simulator.hpp"
 
 #include <catch2/catch.hpp>
@@ -36,8 +37,7 @@ std::string read_text(const std::filesystem::path& path) {
 Scene read_file(const std::filesystem::path& path, const std::vector<std::string>& sets = {}) {
     SceneReader reader = SceneReader::from_file(path.string(), sets);
     Scene scene = read_scene(reader);
-    for (const char* table : {"model", "camera", "colours", "movie", "stills"})
-        reader.skip(table);
+    skip_other_tables(reader);
     reader.finish();
     return scene;
 }
@@ -76,7 +76,7 @@ TEST_CASE("a misspelt key passes read_scene and is refused by finish()", "[scene
     // knows and falls back on defaults for the rest, so a misspelt key would go unseen.
     SceneReader reader("[drive]\nkind = \"zero-amplitude\"\nvbb = 0.5\n", "test.toml");
     const Scene scene = read_scene(reader);
-    CHECK(scene.system.drive.vb != 0.5); // the misspelt value was not taken
+    CHECK(scene.system.drive.vb() != 0.5); // the misspelt value was not taken
     CHECK_THROWS_WITH(reader.finish(),
                       Contains("test.toml") && Contains("drive.vbb") && Contains("unknown key"));
 }
@@ -96,7 +96,7 @@ TEST_CASE("bad scenes are refused with the file, the key and what is allowed", "
 
 TEST_CASE("command-line overrides (--set) reach any key, and unknown ones are refused", "[scene]") {
     const Scene s = read(default_scene_text(), {"drive.vb=0.88", "large.count=40", "name=other"});
-    CHECK(s.system.drive.vb == 0.88);
+    CHECK(s.system.drive.vb() == 0.88);
     CHECK(s.system.species[kLarge].count == 40);
     CHECK(s.name == "other");
     require_refused(default_scene_text(), "drive.speed", "unknown key", {"drive.speed=3"});
@@ -108,9 +108,9 @@ TEST_CASE("the default scene takes another drive by --set, and another drive's k
           "[scene]") {
     const Scene thermal =
         read(default_scene_text(), {"drive.kind=thermal", "drive.temperature=25"});
-    CHECK(thermal.system.drive.kind == DriveKind::Thermal);
-    CHECK(thermal.system.drive.temperature == 25.0);
-    CHECK(read(default_scene_text()).system.drive.vb == 0.72); // the paper's Fig. 2(a2)
+    CHECK(thermal.system.drive.kind() == DriveKind::Thermal);
+    CHECK(thermal.system.drive.temperature() == 25.0);
+    CHECK(read(default_scene_text()).system.drive.vb() == 0.72); // the paper's Fig. 2(a2)
     require_refused(
         "[drive]\nkind = \"thermal\"\nvb = 0.5\n", "drive.vb",
         "a key of drive.kind = zero-amplitude, saw-tooth, sinusoidal, triangle, not of thermal "
@@ -125,9 +125,9 @@ TEST_CASE("a sinusoidal floor takes drive.frequency or drive.vb, and each fixes 
     // V_b = A omega / 2 (the peak speed A omega is v_b = 2 V_b).
     const Scene by_frequency =
         read("[drive]\nkind = \"sinusoidal\"\namplitude = 0.5\nfrequency = 0.4\n");
-    CHECK(by_frequency.system.drive.vb == Approx(0.5 * 0.5 * 2 * pi * 0.4));
+    CHECK(by_frequency.system.drive.vb() == Approx(0.5 * 0.5 * 2 * pi * 0.4));
     const Scene by_speed = read("[drive]\nkind = \"sinusoidal\"\namplitude = 0.5\nvb = 1.0\n");
-    CHECK(by_speed.system.drive.frequency == Approx(2.0 / (2 * pi * 0.5)));
+    CHECK(by_speed.system.drive.frequency() == Approx(2.0 / (2 * pi * 0.5)));
     require_refused("[drive]\nkind = \"sinusoidal\"\nvb = 1.0\nfrequency = 2.0\n",
                     "drive.frequency", "not both");
     require_refused("[drive]\nkind = \"sinusoidal\"\namplitude = 80.0\n", "drive.amplitude",

@@ -169,9 +169,8 @@ TEST_CASE("no sphere is ever below a sinusoidal floor in a long driven run",
     const auto [amplitude, vb] = GENERATE(std::pair{1.0, 0.45}, std::pair{0.1, 1.0});
     System system = plain_system(0.9, 0.9);
     system.restitution.contact_duration = 1e-4;
-    system.drive.kind = DriveKind::Sinusoidal;
-    system.drive.amplitude = amplitude;
-    system.drive.vb = vb;
+    system.drive = make_drive(DriveKind::Sinusoidal,
+                              {{DriveValue::Amplitude, amplitude}, {DriveValue::Vb, vb}});
     system.species[kSmall].count = 180;
     system.species[kLarge].count = 20;
     InitialState initial;

@@ -1,6 +1,7 @@
 // Small builders shared by the engine tests.
 #pragma once
 
+#include "granclock/drives.hpp"
 #include "granclock/scene.hpp"
 #include "granclock/simulator.hpp"
 
@@ -12,17 +13,14 @@ namespace granclock::testing {
 inline System plain_system(double e_particle, double e_wall, double vb = 0.0) {
     System s;
     s.restitution = {e_particle, e_wall, 0.0};
-    s.drive.kind = DriveKind::ZeroAmplitude;
-    s.drive.vb = vb;
+    s.drive = make_drive(DriveKind::ZeroAmplitude, {{DriveValue::Vb, vb}});
     return s;
 }
 
 // plain_system with a moving floor of kind `kind`, amplitude A and V_b (floor speed 2 V_b).
 inline System driven_system(DriveKind kind, double e_wall, double amplitude, double vb) {
     System s = plain_system(1, e_wall);
-    s.drive.kind = kind;
-    s.drive.amplitude = amplitude;
-    s.drive.vb = vb;
+    s.drive = make_drive(kind, {{DriveValue::Amplitude, amplitude}, {DriveValue::Vb, vb}});
     return s;
 }
 

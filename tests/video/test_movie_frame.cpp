@@ -61,7 +61,7 @@ TEST_CASE("a composed frame holds the 3D view, the plot with its cursor and the 
     MovieFrameComposer composer(o);
     const MovieLayout& layout = composer.layout();
     const Image view = filled(int(layout.view.width), int(layout.view.height), 10, 90, 200);
-    Caption caption{412.5, 0.72, 19, 400, "OSC"};
+    Caption caption{412.5, "<i>V</i><sub>b</sub> = 0.72", 19, 400, "OSC"};
     CHECK_THAT(caption.text(), Catch::Contains("412.5") && Catch::Contains("0.72") &&
                                    Catch::Contains("19") && Catch::Contains("400") &&
                                    Catch::Contains("OSC"));

@@ -15,12 +15,10 @@
 namespace granclock {
 
 std::string Caption::text() const {
-    char numbers[160];
-    std::snprintf(numbers, sizeof numbers,
-                  "<i>t</i> = %.1f     <i>V</i><sub>b</sub> = %.2f     Ψ = %.3g     "
-                  "<i>N</i> = %d",
-                  time, vb, psi, particles);
-    std::string line = numbers;
+    char time_text[32], numbers[96];
+    std::snprintf(time_text, sizeof time_text, "<i>t</i> = %.1f     ", time);
+    std::snprintf(numbers, sizeof numbers, "     Ψ = %.3g     <i>N</i> = %d", psi, particles);
+    std::string line = time_text + drive + numbers;
     if (!state.empty()) {
         char* escaped = g_markup_escape_text(state.c_str(), -1);
         line += std::string("     <b>") + escaped + "</b>";

@@ -3,7 +3,9 @@
 #pragma once
 
 #include "geometry.hpp"
-#include "granclock/drives.hpp"
+#include "granclock/system.hpp"
+
+#include <memory>
 
 #include <random>
 
@@ -52,27 +54,16 @@ inline double moving_floor_bounce(Vec3& v, double e, double u) {
     return e;
 }
 
-// For the rows of the drive table: a drive with no check beyond its own keys, and the
-// factory of a FloorDrive class constructed from the System.
-inline std::pair<std::string, std::string> no_system_check(const System&) {
-    return {};
-}
-// The floor at the top of its stroke must leave room for the largest sphere below the
-// ceiling; `key` names the scene key that sets the stroke.
-std::pair<std::string, std::string> check_stroke_below_ceiling(const System& s, double stroke,
-                                                               std::string_view key);
-// The same for a floor whose stroke is its amplitude (the saw-tooth, the triangle).
-std::pair<std::string, std::string> check_amplitude_below_ceiling(const System& s);
-template <class Floor>
-std::unique_ptr<FloorDrive> make_floor(const System& system) {
-    return std::make_unique<Floor>(system);
-}
+// The engine part of each drive, made from the System; one factory each, defined in its
+// own file under drives/, and found by kind in drives/floor_factory.cpp.
+using FloorFactory = std::unique_ptr<FloorDrive> (*)(const System& system);
+std::unique_ptr<FloorDrive> make_zero_amplitude_floor(const System& system);
+std::unique_ptr<FloorDrive> make_saw_tooth_floor(const System& system);
+std::unique_ptr<FloorDrive> make_thermal_floor(const System& system);
+std::unique_ptr<FloorDrive> make_sinusoidal_floor(const System& system);
+std::unique_ptr<FloorDrive> make_triangle_floor(const System& system);
 
-// Each drive's row, defined in its own file under drives/.
-extern const DriveInfo kZeroAmplitudeDrive;
-extern const DriveInfo kSawToothDrive;
-extern const DriveInfo kThermalDrive;
-extern const DriveInfo kSinusoidalDrive;
-extern const DriveInfo kTriangleDrive;
+// The engine part of the system's drive.
+std::unique_ptr<FloorDrive> make_floor_drive(const System& system);
 
 } // namespace granclock::detail

@@ -148,7 +148,7 @@ struct Simulator::Impl {
     double time_at_check = 0;
 
     Impl(const System& s, const EngineOptions& o)
-        : system(s), options(o), geometry(s.container), floor(drive_info(s.drive.kind).make(s)),
+        : system(s), options(o), geometry(s.container), floor(detail::make_floor_drive(s)),
           grid(make_grid()) {
         setup_cells();
     }

@@ -1,4 +1,5 @@
 // The flux function, the right-hand side, its Jacobian and the fixed points.
+#include "granclock/drives.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"
 
@@ -54,12 +55,12 @@ Parameters parameters_of(const System& system, std::optional<double> D, std::opt
         p.floor_speed =
             std::sqrt(16.0 * std::numbers::pi * p.gravity * p.hole_bottom * q * q / p.D);
     } else {
-        // A thermal floor has no speed: its drive.vb is a default nobody set.
-        if (!vb && system.drive.kind == DriveKind::Thermal)
-            throw InputError("drive.kind = thermal: the flux model needs the floor's speed V_b "
-                             "(D = 16 pi g h (1-e^2)^2 / v_b^2), which a thermal floor has not; "
-                             "give --vb or --D");
-        const double Vb = vb ? *vb : system.drive.vb;
+        const std::optional<double> speed = vb ? vb : system.drive.speed_scale();
+        if (!speed)
+            throw InputError("drive.kind = " + std::string(drive_info(system.drive.kind()).name) +
+                             ": the flux model needs the floor's speed V_b (D = 16 pi g h "
+                             "(1-e^2)^2 / v_b^2), which this drive has not; give --vb or --D");
+        const double Vb = *speed;
         require_positive(Vb, vb ? "--vb" : "drive.vb", " (the model needs a shaken floor)");
         p.floor_speed = 2.0 * Vb;
         p.D = drive_D(p.gravity, p.hole_bottom, p.restitution, p.floor_speed);

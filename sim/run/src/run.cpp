@@ -29,11 +29,12 @@ std::string format(const char* pattern, Args... args) {
 double energy_scale(const Scene& scene) {
     const System& system = scene.system;
     double scale = 0;
-    for (const Species& s : system.species) {
-        const double v = system.drive.floor_speed();
+    const Drive& drive = system.drive;
+    const double v = drive.speed_scale() ? drive.floor_speed() : 0.0;
+    const double wall_temperature = drive.has(DriveValue::Temperature) ? drive.temperature() : 0.0;
+    for (const Species& s : system.species)
         scale += s.count * (s.mass * (system.gravity * system.container.height + 0.5 * v * v) +
-                            1.5 * (system.drive.temperature + scene.initial.temperature));
-    }
+                            1.5 * (wall_temperature + scene.initial.temperature));
     return scale;
 }
 

@@ -2,6 +2,7 @@
 // default scene (N = 400). Prints "name: value" lines.
 #include "granclock/atomic_file.hpp"
 #include "granclock/runfile.hpp"
+#include "granclock/scene_keys.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -24,8 +25,8 @@ RunHeader default_header() {
     SceneReader reader(default_scene_text(), "<embedded>");
     RunHeader header;
     header.scene_source = "<embedded>";
-    header.scene_text = reader.resolved_text();
     header.scene = read_scene(reader);
+    header.scene_text = resolved_scene_text(reader, header.scene);
     for (int s : {kSmall, kLarge})
         header.species.insert(header.species.end(), header.scene.system.species[s].count,
                               static_cast<std::uint8_t>(s));

@@ -1,8 +1,8 @@
 #include "run_layout.hpp"
 
-#include "granclock/drives.hpp"
 #include "granclock/errors.hpp"
 #include "granclock/input_file.hpp"
+#include "granclock/scene_keys.hpp"
 #include "granclock/scene_reader.hpp"
 
 #include <algorithm>
@@ -18,54 +18,22 @@ std::string event_name(int type) {
     return std::string(event_type_name(EventType(type)));
 }
 
-// Every resolved parameter under its scene key, so that the file alone describes the run.
+// Every resolved parameter under its scene key, so that the file alone describes the run:
+// the scene schema's stored keys, and the drive's own (another drive's would be values
+// nobody used), with the floor's speed v_b beside V_b.
 void write_parameters(const h5::Group& group, const Scene& scene) {
-    const System& system = scene.system;
-    const Container& c = system.container;
-    const std::pair<const char*, double> numbers[] = {
-        {"container.compartment_width", c.compartment_width},
-        {"container.depth", c.depth},
-        {"container.height", c.height},
-        {"container.hole_width", c.hole_width},
-        {"container.hole_height", c.hole_height},
-        {"container.hole_center_y", c.hole_center_y},
-        {"container.hole_center_z", c.hole_center_z},
-        {"small.radius", system.species[kSmall].radius},
-        {"small.mass", system.species[kSmall].mass},
-        {"large.radius", system.species[kLarge].radius},
-        {"large.mass", system.species[kLarge].mass},
-        {"collisions.particle_restitution", system.restitution.particle},
-        {"collisions.wall_restitution", system.restitution.wall},
-        {"collisions.contact_duration", system.restitution.contact_duration},
-        {"gravity", system.gravity},
-        {"initial.small_left_fraction", scene.initial.left_fraction[kSmall]},
-        {"initial.large_left_fraction", scene.initial.left_fraction[kLarge]},
-        {"initial.temperature", scene.initial.temperature},
-        {"initial.fill_height", scene.initial.fill_height},
-        {"output.duration", scene.outputs.duration},
-        {"output.count_interval", scene.outputs.count_interval},
-        {"output.frame_interval", scene.outputs.frame_interval},
-        {"output.energy_interval", scene.outputs.energy_interval},
-        {"output.checkpoint_interval", scene.outputs.checkpoint_interval},
-        {"output.profile_interval", scene.outputs.profile_interval},
-        {"output.profile_bin_height", scene.outputs.profile_bin_height},
-        {"engine.cell_size", scene.engine.cell_size},
-        {"engine.rebase_interval", scene.engine.rebase_interval},
-    };
-    for (const auto& [key, value] : numbers)
-        group.set_number(key, value);
-    group.set_number<std::int64_t>("small.count", system.species[kSmall].count);
-    group.set_number<std::int64_t>("large.count", system.species[kLarge].count);
-    group.set_number<std::uint64_t>("initial.seed", scene.initial.seed);
-    // The drive's own keys only: another drive's would be values nobody used.
-    const DriveInfo& drive = drive_info(system.drive.kind);
-    group.set_text("drive.kind", std::string(drive.name));
-    for (const DriveParameter& p : drive.parameters) {
-        group.set_number(std::string(p.key), system.drive.*p.field);
-        if (p.field == &Drive::vb)
-            group.set_number("drive.floor_speed", system.drive.floor_speed());
+    for (const auto& [key, value] : stored_values(scene)) {
+        if (const auto* number = std::get_if<double>(&value))
+            group.set_number(key, *number);
+        else if (const auto* integer = std::get_if<long>(&value))
+            group.set_number<std::int64_t>(key, *integer);
+        else if (const auto* text = std::get_if<std::string>(&value))
+            group.set_text(key, *text);
+        else
+            group.set_number<std::int64_t>(key, std::get<bool>(value) ? 1 : 0);
     }
-    group.set_text("output.file", scene.outputs.file);
+    if (scene.system.drive.speed_scale())
+        group.set_number("drive.floor_speed", scene.system.drive.floor_speed());
 }
 
 void write_particles(const h5::Group& group, const RunHeader& header) {
@@ -164,7 +132,7 @@ void write_duration(const h5::Group& root, RunHeader& header, double duration) {
     std::snprintf(value, sizeof value, "output.duration=%.17g", duration);
     SceneReader reader(header.scene_text, root.file(), {value});
     header.scene = read_scene(reader);
-    header.scene_text = reader.resolved_text();
+    header.scene_text = resolved_scene_text(reader, header.scene);
     h5::Dataset::write_text(root, "scene_text", header.scene_text);
     root.open_group("parameters").set_number("output.duration", duration);
 }

@@ -277,9 +277,13 @@ void SceneReader::finish() const {
     }
 }
 
-std::string SceneReader::resolved_text() const {
+std::string SceneReader::text_of_tables(const std::vector<std::string>& tables) const {
+    toml::table chosen;
+    for (const std::string& name : tables)
+        if (const toml::node* node = impl_->table.get(name)) chosen.insert(name, *node);
+    if (chosen.empty()) return {};
     std::ostringstream out;
-    out << impl_->table;
+    out << chosen;
     return out.str();
 }
 

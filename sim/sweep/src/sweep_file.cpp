@@ -2,6 +2,7 @@
 
 #include "granclock/input_file.hpp"
 #include "granclock/scene.hpp"
+#include "granclock/scene_keys.hpp"
 
 #include <toml++/toml.h>
 
@@ -214,7 +215,7 @@ void check_point_scene(const Sweep& sweep, const SweepPoint& point) {
     try {
         SceneReader reader = SceneReader::from_file(sweep.scene, point.assignments);
         read_scene(reader);
-        skip_other_commands_tables(reader);
+        skip_other_tables(reader);
         reader.finish();
     } catch (const InputError& e) {
         throw InputError(sweep.file + ": point " + point.name + ": " + e.what());

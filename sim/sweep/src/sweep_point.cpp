@@ -3,6 +3,7 @@
 #include "granclock/atomic_file.hpp"
 #include "granclock/run.hpp"
 #include "granclock/scene.hpp"
+#include "granclock/scene_keys.hpp"
 
 #include <filesystem>
 
@@ -18,11 +19,11 @@ Run start_run(const Sweep& sweep, const SweepPoint& point, const std::string& pa
     SceneReader reader = SceneReader::from_file(sweep.scene, point.assignments);
     RunHeader header;
     header.scene = read_scene(reader);
-    skip_other_commands_tables(reader);
+    skip_other_tables(reader);
     reader.finish();
     header.program_version = GRANCLOCK_VERSION;
     header.scene_source = sweep.scene;
-    header.scene_text = reader.resolved_text();
+    header.scene_text = resolved_scene_text(reader, header.scene);
     return Run::create(std::move(header), path);
 }
 

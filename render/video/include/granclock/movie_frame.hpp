@@ -13,7 +13,7 @@ namespace granclock {
 
 struct Caption {
     double time = 0;
-    double vb = 0;            // V_b in units of sqrt(4 g r1)
+    std::string drive;        // markup, e.g. "<i>V</i><sub>b</sub> = 0.72" (describe_drive)
     double psi = 0;           // N1 / N2
     int particles = 0;        // N
     std::string state;        // e.g. "OSC"; empty: left out

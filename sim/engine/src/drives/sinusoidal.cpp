@@ -43,7 +43,7 @@ double bracketed_root(F f, double a, double b, double fa, double fb) {
 class SinusoidalFloor final : public FloorDrive {
   public:
     explicit SinusoidalFloor(const System& s)
-        : amplitude_(s.drive.amplitude), omega_(s.drive.floor_speed() / s.drive.amplitude),
+        : amplitude_(s.drive.amplitude()), omega_(s.drive.floor_speed() / s.drive.amplitude()),
           period_(kTwoPi / omega_), g_(s.gravity),
           lift_phase_(lift_phase(s.drive.floor_speed() * omega_ / s.gravity)),
           hop_(period_ / kHopsPerPeriod) {}
@@ -194,33 +194,10 @@ class SinusoidalFloor final : public FloorDrive {
     double phase_ = 0; // local time 0's time within the period, in [0, period)
 };
 
-constexpr DriveParameter kParameters[] = {
-    // V_b, the floor's peak speed A omega in units of sqrt(4 g r1); set by
-    // drive.frequency when that is given
-    {"drive.vb", &Drive::vb, 0.72, false, 0, kFastestFloor},
-    // A: the floor moves between 0 and 2A
-    {"drive.amplitude", &Drive::amplitude, 0.1, false, kSmallestSinusoidStroke},
-    // f = omega / 2 pi, cycles per sqrt(r1/g); 0 (the default): set by drive.vb
-    {"drive.frequency", &Drive::frequency, 0.0, true},
-};
-
-// The frequency, when given, fixes V_b = A omega / 2; else V_b fixes the frequency.
-void derive_speed(Drive& d) {
-    if (d.frequency > 0)
-        d.vb = 0.5 * d.amplitude * kTwoPi * d.frequency;
-    else
-        d.frequency = d.floor_speed() / (kTwoPi * d.amplitude);
-}
-
-std::pair<std::string, std::string> check_stroke(const System& s) {
-    return check_stroke_below_ceiling(s, 2 * s.drive.amplitude, "drive.amplitude");
-}
-
 } // namespace
 
-const DriveInfo kSinusoidalDrive{
-    DriveKind::Sinusoidal,       "sinusoidal", kParameters, check_stroke,
-    make_floor<SinusoidalFloor>, derive_speed,
-};
+std::unique_ptr<FloorDrive> make_sinusoidal_floor(const System& system) {
+    return std::make_unique<SinusoidalFloor>(system);
+}
 
 } // namespace granclock::detail

@@ -10,7 +10,7 @@ namespace {
 
 class ThermalFloor final : public FloorDrive {
   public:
-    explicit ThermalFloor(const System& s) : temperature_(s.drive.temperature) {}
+    explicit ThermalFloor(const System& s) : temperature_(s.drive.temperature()) {}
     // Flux-weighted normal speed, Gaussian tangential components.
     double collide(Vec3& v, double, const FloorHit& hit, std::mt19937_64& rng) const override {
         const double spread = std::sqrt(temperature_ / hit.mass);
@@ -24,15 +24,10 @@ class ThermalFloor final : public FloorDrive {
     double temperature_;
 };
 
-constexpr DriveParameter kParameters[] = {
-    // k_B T of the wall, in m1 g r1
-    {"drive.temperature", &Drive::temperature, 1.0, false},
-};
-
 } // namespace
 
-const DriveInfo kThermalDrive{
-    DriveKind::Thermal, "thermal", kParameters, no_system_check, make_floor<ThermalFloor>, nullptr,
-};
+std::unique_ptr<FloorDrive> make_thermal_floor(const System& system) {
+    return std::make_unique<ThermalFloor>(system);
+}
 
 } // namespace granclock::detail

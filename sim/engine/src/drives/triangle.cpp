@@ -11,13 +11,13 @@ namespace {
 class TriangleFloor final : public PiecewiseLinearFloor {
   public:
     explicit TriangleFloor(const System& s)
-        : PiecewiseLinearFloor(pieces(s.drive), 2 * rise_time(s.drive), s.drive.amplitude) {}
+        : PiecewiseLinearFloor(pieces(s.drive), 2 * rise_time(s.drive), s.drive.amplitude()) {}
 
   private:
-    static double rise_time(const Drive& d) { return d.amplitude / d.floor_speed(); }
+    static double rise_time(const Drive& d) { return d.amplitude() / d.floor_speed(); }
     static std::vector<FloorPiece> pieces(const Drive& d) {
         const double rise = rise_time(d), v = d.floor_speed();
-        return {{0.0, rise, 0.0, v}, {rise, rise, d.amplitude, -v}};
+        return {{0.0, rise, 0.0, v}, {rise, rise, d.amplitude(), -v}};
     }
 };
 
@@ -46,23 +46,11 @@ class TriangleLimitFloor final : public FloorDrive {
     double follow_up_restitution_;
 };
 
-std::unique_ptr<FloorDrive> make_triangle(const System& s) {
-    if (s.drive.amplitude == 0) return std::make_unique<TriangleLimitFloor>(s);
-    return std::make_unique<TriangleFloor>(s);
-}
-
-constexpr DriveParameter kParameters[] = {
-    // V_b, the floor's speed up and down, in units of sqrt(4 g r1)
-    {"drive.vb", &Drive::vb, 0.72, false, 0, kFastestFloor},
-    // A, the stroke (0: the limit of vanishing amplitude); the period is 2A / v_b
-    {"drive.amplitude", &Drive::amplitude, 0.1, true, kSmallestLinearStroke},
-};
-
 } // namespace
 
-const DriveInfo kTriangleDrive{
-    DriveKind::Triangle,           "triangle",    kParameters,
-    check_amplitude_below_ceiling, make_triangle, nullptr,
-};
+std::unique_ptr<FloorDrive> make_triangle_floor(const System& s) {
+    if (s.drive.amplitude() == 0) return std::make_unique<TriangleLimitFloor>(s);
+    return std::make_unique<TriangleFloor>(s);
+}
 
 } // namespace granclock::detail

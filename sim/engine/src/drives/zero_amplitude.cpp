@@ -16,16 +16,10 @@ class ZeroAmplitudeFloor final : public FloorDrive {
     double speed_;
 };
 
-constexpr DriveParameter kParameters[] = {
-    // V_b, the floor speed in units of sqrt(4 g r1)
-    {"drive.vb", &Drive::vb, 0.72, true, 0, kFastestFloor},
-};
-
 } // namespace
 
-const DriveInfo kZeroAmplitudeDrive{
-    DriveKind::ZeroAmplitude,       "zero-amplitude", kParameters, no_system_check,
-    make_floor<ZeroAmplitudeFloor>, nullptr,
-};
+std::unique_ptr<FloorDrive> make_zero_amplitude_floor(const System& system) {
+    return std::make_unique<ZeroAmplitudeFloor>(system);
+}
 
 } // namespace granclock::detail

@@ -4,7 +4,8 @@
 
 #include "granclock/profile.hpp"
 #include "granclock/scene.hpp"
-#include "granclock/simulator.hpp"
+#include "granclock/engine_types.hpp"
+#include "granclock/system.hpp"
 
 #include <memory>
 #include <string>

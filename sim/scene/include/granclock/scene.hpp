@@ -55,12 +55,6 @@ inline std::size_t profile_bin_count(const Scene& scene) {
 // together.
 Scene read_scene(SceneReader& reader);
 
-// The tables a scene holds for other commands than the run: the pictures' ([camera],
-// [colours], [stills], [movie]) and the flux model's ([model]). A command that computes
-// a run and draws nothing (a sweep's points) skips them all; `granclock run` skips
-// [model] and reads the pictures' own when it draws.
-void skip_other_commands_tables(SceneReader& reader);
-
 // The default scene compiled into the binary: Fig. 2(a2), Psi = 19, N = 400, V_b = 0.72.
 const std::string& default_scene_text();
 

@@ -69,8 +69,9 @@ class SceneReader {
     // The keys of the overrides that nothing has read so far: for a command that reads
     // only some tables of a stored scene, and so cannot finish() it.
     std::vector<std::string> unread_overrides() const;
-    // The scene text with the overrides applied, as TOML (stored in run files).
-    std::string resolved_text() const;
+    // The scene text of the given top-level tables, with the overrides applied, as TOML
+    // (those the scene has; empty if none).
+    std::string text_of_tables(const std::vector<std::string>& tables) const;
 
   private:
     struct Impl;

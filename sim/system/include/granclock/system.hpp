@@ -5,7 +5,11 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace granclock {
 
@@ -46,15 +50,57 @@ enum class DriveKind {
     Triangle,      // floor rises at v_b from 0 to A, then falls back at v_b
 };
 
-struct Drive {
-    DriveKind kind = DriveKind::ZeroAmplitude;
-    double vb = 0.72;         // paper's V_b in units of sqrt(4 g r1)
-    double amplitude = 0.0;   // amplitude A (SawTooth, Triangle: the stroke; Sinusoidal: half)
-    double temperature = 1.0; // wall temperature k_B T in m1 g r1 (Thermal only)
-    double frequency = 0.0;   // cycles per unit time (Sinusoidal only); 0: set by vb
+// The parameters a drive may have. Each drive has some of them (its row in the drive
+// table, granclock/drives.hpp, says which): a thermal floor has a temperature and no V_b.
+enum class DriveValue { Vb, Amplitude, Temperature, Frequency };
+inline constexpr int kDriveValueCount = 4;
 
-    double floor_speed() const { return 2.0 * vb; }             // v_b in simulation units
-    double period() const { return amplitude / floor_speed(); } // of the SawTooth
+// A drive and the values it has. Reading a value the drive does not have throws
+// std::logic_error, so that no part of the program can take a default nobody set (the
+// model, captions and titles ask speed_scale(), which says "none" for a thermal floor).
+class Drive {
+  public:
+    // The paper's drive: the zero-amplitude floor at V_b = 0.72.
+    Drive() : Drive(DriveKind::ZeroAmplitude, {{DriveValue::Vb, 0.72}}) {}
+    // `values` must be the drive's own (make_drive in granclock/drives.hpp fills in the
+    // defaults and checks them).
+    Drive(DriveKind kind, std::initializer_list<std::pair<DriveValue, double>> values)
+        : kind_(kind) {
+        for (const auto& [which, value] : values)
+            set(which, value);
+    }
+
+    DriveKind kind() const { return kind_; }
+    bool has(DriveValue which) const { return values_[index(which)].has_value(); }
+    double value(DriveValue which) const {
+        const auto& v = values_[index(which)];
+        if (!v) throw std::logic_error("this drive has no " + std::string(name(which)));
+        return *v;
+    }
+    // Sets a value the drive has (the scene reader, a derived value such as the
+    // sinusoid's frequency).
+    void set(DriveValue which, double value) { values_[index(which)] = value; }
+
+    double vb() const { return value(DriveValue::Vb); } // paper's V_b, units sqrt(4 g r1)
+    double amplitude() const { return value(DriveValue::Amplitude); }
+    double temperature() const { return value(DriveValue::Temperature); } // m1 g r1
+    double frequency() const { return value(DriveValue::Frequency); }     // cycles per sqrt(r1/g)
+    // The speed scale of the drive, V_b, or none for a floor that moves at no speed.
+    std::optional<double> speed_scale() const { return values_[index(DriveValue::Vb)]; }
+
+    double floor_speed() const { return 2.0 * vb(); }             // v_b in simulation units
+    double period() const { return amplitude() / floor_speed(); } // of the SawTooth
+
+    static const char* name(DriveValue which) {
+        constexpr const char* kNames[kDriveValueCount] = {"V_b", "amplitude", "temperature",
+                                                          "frequency"};
+        return kNames[index(which)];
+    }
+
+  private:
+    static int index(DriveValue which) { return static_cast<int>(which); }
+    DriveKind kind_;
+    std::array<std::optional<double>, kDriveValueCount> values_{};
 };
 
 struct Restitution {
