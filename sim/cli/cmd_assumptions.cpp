@@ -231,8 +231,8 @@ void print_text(const AssumptionArgs& a, const Checked& c) {
     const System& system = c.header->scene.system;
     std::printf("%s: %s, t in [%.0f, %.0f], %zu profile samples; errors from %d batches "
                 "of %.0f time units\n",
-                a.run.c_str(), describe_drive(system.drive, "%.3g").c_str(), c.from, c.to, c.pools.samples, a.batches,
-                c.pools.batch_time);
+                a.run.c_str(), describe_drive(system.drive, "%.3g").c_str(), c.from, c.to,
+                c.pools.samples, a.batches, c.pools.batch_time);
     print_equipartition(c.check);
     print_barometric(c.check);
     print_maxwellian(c.check);

@@ -154,7 +154,8 @@ TEST_CASE("a ball thrown through the middle of the hole passes untouched", "[sin
 
 TEST_CASE("a saw-tooth floor kicks at v_b and never lets a ball below it", "[single-ball]") {
     System system = plain_system(1, 0.8);
-    system.drive = make_drive(DriveKind::SawTooth, {{DriveValue::Vb, 0.5}, {DriveValue::Amplitude, 0.2}});
+    system.drive =
+        make_drive(DriveKind::SawTooth, {{DriveValue::Vb, 0.5}, {DriveValue::Amplitude, 0.2}});
     Simulator sim = one_ball(system, {10, 25, 5}, {0, 0, 0});
     double worst = 1e9;
     for (double t = 0.01; t < 200; t += 0.01) {

@@ -2,9 +2,9 @@
 // The layout is documented in docs/runfile.md.
 #pragma once
 
+#include "granclock/engine_types.hpp"
 #include "granclock/profile.hpp"
 #include "granclock/scene.hpp"
-#include "granclock/engine_types.hpp"
 #include "granclock/system.hpp"
 
 #include <memory>
