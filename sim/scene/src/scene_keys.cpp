@@ -6,7 +6,6 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <map>
 #include <sstream>
@@ -24,9 +23,6 @@ constexpr Range kRadii{1e-3, 1e300};
 constexpr Range kBoxSides{0.0, 1e6, true, false};
 constexpr Range kGravity{0.0, 1e4, true, false};
 constexpr Range kRebaseGrid{1e-2, 1e3};
-constexpr Range kPositive{0.0, 1e300, true, false};
-constexpr Range kNonNegative{0.0, 1e300, false, false};
-constexpr Range kUnit{0.0, 1.0, false, false};
 // e = 0 is left out: a perfectly plastic contact ends in a sphere at rest on another,
 // which an event-driven run can only resolve by endless contacts at one instant.
 constexpr Range kRestitution{0.0, 1.0, true, false};
@@ -64,9 +60,9 @@ const SceneKey kKeys[] = {
      SCENE_FIELD(double, system.container.depth)},
     {"container.height", kBoxSides, 0, 0, "", "", "z of the closed ceiling", true,
      SCENE_FIELD(double, system.container.height)},
-    {"container.hole_width", kPositive, 0, 0, "", "inside the wall", "W, along y", true,
+    {"container.hole_width", positive(), 0, 0, "", "inside the wall", "W, along y", true,
      SCENE_FIELD(double, system.container.hole_width)},
-    {"container.hole_height", kPositive, 0, 0, "", "inside the wall", "H, along z", true,
+    {"container.hole_height", positive(), 0, 0, "", "inside the wall", "H, along z", true,
      SCENE_FIELD(double, system.container.hole_height)},
     {"container.hole_center_y",
      {},
@@ -89,7 +85,7 @@ const SceneKey kKeys[] = {
      SCENE_FIELD(double, system.container.hole_center_z)},
     {"small.radius", kRadii, 0, 0, "", "", "r1 (any ratio to r2)", true,
      SCENE_FIELD(double, system.species[kSmall].radius)},
-    {"small.mass", kPositive, 0, 0, "small.radius^3", "",
+    {"small.mass", positive(), 0, 0, "small.radius^3", "",
      "m1; same material as the large by default", true,
      SCENE_FIELD(double, system.species[kSmall].mass), same_material_mass<kSmall>},
     {"small.count",
@@ -103,7 +99,7 @@ const SceneKey kKeys[] = {
      SCENE_FIELD(long, system.species[kSmall].count)},
     {"large.radius", kRadii, 0, 0, "", "", "r2", true,
      SCENE_FIELD(double, system.species[kLarge].radius)},
-    {"large.mass", kPositive, 0, 0, "large.radius^3", "",
+    {"large.mass", positive(), 0, 0, "large.radius^3", "",
      "m2; same material by default (m2 = 8 m1 at r2 = 2 r1)", true,
      SCENE_FIELD(double, system.species[kLarge].mass), same_material_mass<kLarge>},
     {"large.count",
@@ -123,19 +119,19 @@ const SceneKey kKeys[] = {
     {"collisions.wall_restitution", kRestitution, 0, 0, "", "",
      "e against floor, walls, divider, ceiling (0 refused, as above)", true,
      SCENE_FIELD(double, system.restitution.wall)},
-    {"collisions.contact_duration", kNonNegative, 0, 0, "", "", "t_c of the TC model (0: off)",
+    {"collisions.contact_duration", non_negative(), 0, 0, "", "", "t_c of the TC model (0: off)",
      true, SCENE_FIELD(double, system.restitution.contact_duration)},
-    {"initial.small_left_fraction", kUnit, 0, 0, "", "",
+    {"initial.small_left_fraction", unit_interval(), 0, 0, "", "",
      "share of the small spheres put on "
      "the left",
      true, SCENE_FIELD(double, initial.left_fraction[kSmall])},
-    {"initial.large_left_fraction", kUnit, 0, 0, "", "",
+    {"initial.large_left_fraction", unit_interval(), 0, 0, "", "",
      "share of the large spheres put on "
      "the left",
      true, SCENE_FIELD(double, initial.left_fraction[kLarge])},
-    {"initial.temperature", kNonNegative, 0, 0, "", "", "Maxwellian k_B T of the first velocities",
-     true, SCENE_FIELD(double, initial.temperature)},
-    {"initial.fill_height", kNonNegative, 0, 0, "0 (automatic)", "at most container.height",
+    {"initial.temperature", non_negative(), 0, 0, "", "",
+     "Maxwellian k_B T of the first velocities", true, SCENE_FIELD(double, initial.temperature)},
+    {"initial.fill_height", non_negative(), 0, 0, "0 (automatic)", "at most container.height",
      "top of the random placement region", true, SCENE_FIELD(double, initial.fill_height)},
     {"initial.seed",
      {},
@@ -155,18 +151,18 @@ const SceneKey kKeys[] = {
      "simulated time to run",
      true,
      SCENE_FIELD(double, outputs.duration)},
-    {"output.count_interval", kNonNegative, 0, 0, "", kIntervalDoc, "sampling of N_{i,l}, N_{i,r}",
-     true, SCENE_FIELD(double, outputs.count_interval)},
-    {"output.frame_interval", kNonNegative, 0, 0, "", kIntervalDoc,
+    {"output.count_interval", non_negative(), 0, 0, "", kIntervalDoc,
+     "sampling of N_{i,l}, N_{i,r}", true, SCENE_FIELD(double, outputs.count_interval)},
+    {"output.frame_interval", non_negative(), 0, 0, "", kIntervalDoc,
      "positions of all spheres (for stills, strips, movies from runs)", true,
      SCENE_FIELD(double, outputs.frame_interval)},
-    {"output.energy_interval", kNonNegative, 0, 0, "", kIntervalDoc, "total energy samples", true,
+    {"output.energy_interval", non_negative(), 0, 0, "", kIntervalDoc, "total energy samples", true,
      SCENE_FIELD(double, outputs.energy_interval)},
-    {"output.checkpoint_interval", kNonNegative, 0, 0, "", kIntervalDoc,
+    {"output.checkpoint_interval", non_negative(), 0, 0, "", kIntervalDoc,
      "full state, at the first rebase boundary at or after each multiple (one is always "
      "written at the boundary at or after the end)",
      true, SCENE_FIELD(double, outputs.checkpoint_interval)},
-    {"output.profile_interval", kNonNegative, 0, 0, "", kIntervalDoc,
+    {"output.profile_interval", non_negative(), 0, 0, "", kIntervalDoc,
      "height profiles of each compartment and species: the centres in each height bin and "
      "the sums of their velocity components' powers (`granclock assumptions`, "
      "docs/flux-assumptions.md); 0 costs nothing",
@@ -182,7 +178,7 @@ const SceneKey kKeys[] = {
      SCENE_FIELD(double, outputs.profile_bin_height)},
     {"output.file", kAnyText, 0, 0, "`\"\"`: `out/<name>.h5`", "a path",
      "the run file (`--out` overrides)", true, SCENE_FIELD(std::string, outputs.file)},
-    {"engine.cell_size", kNonNegative, 0, 0, "0 (automatic: the largest contact distance)",
+    {"engine.cell_size", non_negative(), 0, 0, "0 (automatic: the largest contact distance)",
      "0 or >= 2 r_max",
      "the cells' width along x and y, and the height of the layers over the bed; the layers "
      "above grow to three times it (docs/engine.md)",
@@ -214,7 +210,7 @@ const SceneKey kKeys[] = {
      "floor's speed, plus the temperatures); e = 1 with a shaken floor heats without bound",
      false,
      SCENE_FIELD(double, limits.energy_growth)},
-    {"limits.max_wall_hours", kPositive, 0, 0, "", "",
+    {"limits.max_wall_hours", positive(), 0, 0, "", "",
      "stop (exit 1) a run whose wall time, projected from its rate after its first 2 s, "
      "would exceed this",
      false, SCENE_FIELD(double, limits.max_wall_hours)},

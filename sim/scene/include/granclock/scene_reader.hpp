@@ -21,13 +21,13 @@ struct Range {
     bool contains(double v) const;
 };
 
-inline Range positive() {
+constexpr Range positive() {
     return {0.0, 1e300, true, false};
 }
-inline Range non_negative() {
+constexpr Range non_negative() {
     return {0.0, 1e300, false, false};
 }
-inline Range unit_interval() {
+constexpr Range unit_interval() {
     return {0.0, 1.0, false, false};
 }
 
