@@ -8,8 +8,8 @@ granclock_add_test(export_tests
 
 # The XDMF export in ParaView's own readers (Debian's python3-paraview, under Xvfb).
 find_program(PVPYTHON pvpython)
-find_program(XVFB_RUN xvfb-run)
-if(PVPYTHON AND XVFB_RUN)
+find_program(XVFB Xvfb)
+if(PVPYTHON AND XVFB)
   add_test(NAME paraview_opens_the_exports
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.sh $<TARGET_FILE:granclock>
                    ${PROJECT_SOURCE_DIR})

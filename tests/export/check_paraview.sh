@@ -6,7 +6,21 @@ set -euo pipefail
 granclock=$1
 source_dir=$2
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/granclock-paraview-XXXXXX")
-trap 'rm -rf "$scratch"' EXIT
+xvfb_pid=
+trap '[ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; rm -rf "$scratch"' EXIT
 "$granclock" run "$source_dir/scenes/ci-small.toml" --quiet --out "$scratch/ci.h5" >/dev/null
 "$granclock" export "$scratch/ci.h5" --xdmf "$scratch/ci.xdmf" >/dev/null
-xvfb-run -a pvpython "$source_dir/tests/export/check_paraview.py" "$scratch/ci.h5" "$scratch/ci.xdmf"
+
+# Xvfb picks a free display itself and writes its number once it accepts connections
+# (-displayfd): xvfb-run -a guesses a number and does not wait for the server, which
+# under load left pvpython with "bad X server connection".
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$scratch/display" 2>/dev/null &
+xvfb_pid=$!
+for _ in $(seq 100); do
+    [ -s "$scratch/display" ] && break
+    kill -0 "$xvfb_pid" 2>/dev/null || { echo "Xvfb did not start" >&2; exit 1; }
+    sleep 0.1
+done
+[ -s "$scratch/display" ] || { echo "Xvfb gave no display within 10 s" >&2; exit 1; }
+DISPLAY=":$(head -n 1 "$scratch/display")" \
+    pvpython "$source_dir/tests/export/check_paraview.py" "$scratch/ci.h5" "$scratch/ci.xdmf"
