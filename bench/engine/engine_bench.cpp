@@ -1,10 +1,11 @@
 // Engine speed: collisions (sphere-sphere plus sphere-wall) and events (all, cell
 // crossings included) per second after a warm-up, the share of each event type, the
 // cost per event against N (box widened to keep the density) and against the cell size,
-// a thermal floor (the case other event-driven codes can run too), and simulated time
-// per second under the zero-amplitude, sinusoidal and triangle floors.
+// a thermal floor (the case other event-driven codes can run too), simulated time per
+// second under the zero-amplitude, sinusoidal and triangle floors, and a census of how
+// many other spheres lie around a sphere when it crosses a cell.
 //   build/bench/engine/engine_bench [--quick] [--part
-//   default|clustered|thermal|scaling|scaling-clustered|cells|floors] [--set KEY=VALUE]...
+//   default|clustered|thermal|scaling|scaling-clustered|cells|floors|census] [--set KEY=VALUE]...
 // --set changes a scene key in every scene measured (engine.cell_size=5, say), before
 // the part's own changes.
 // Seconds are this thread's CPU time, so that other work on the machine does not enter
@@ -189,8 +190,54 @@ void report_cell_sizes(std::uint64_t events, double warmup) {
     }
 }
 
+// Where the cell crossings happen. Each sphere crosses cells at the rate of its speed
+// along each axis over the cell width, summed over the axes; that rate is shared out by
+// how many other spheres lie in the cube around its centre, of 1.5 and of 2.5 cell
+// widths each way (on average, the 3 x 3 x 3 and the 5 x 5 x 5 blocks of cells around
+// its cell). A structure that spends no event on a sphere alone in empty space can save
+// at most the share of crossings made with nobody around.
+// The other spheres in the cube of half-width `reach` around sphere i's centre.
+int others_within(const Simulator& sim, int i, double reach) {
+    const auto x = sim.position_of(i);
+    int others = 0;
+    for (int j = 0; j < sim.particle_count(); ++j) {
+        const auto y = sim.position_of(j);
+        others += j != i && std::abs(x[0] - y[0]) < reach && std::abs(x[1] - y[1]) < reach &&
+                  std::abs(x[2] - y[2]) < reach;
+    }
+    return others;
+}
+
+void report_census(const char* label, const Scene& scene, double warmup, double span) {
+    constexpr double kHalfWidths[] = {1.5, 2.5};
+    constexpr const char* kBins[] = {"alone", "1to2", "3to8", "over8"};
+    const auto bin_of = [](int others) {
+        return others == 0 ? 0 : others <= 2 ? 1 : others <= 8 ? 2 : 3;
+    };
+    const double width =
+        scene.engine.cell_size > 0 ? scene.engine.cell_size : 2 * scene.system.max_radius();
+    Simulator sim(scene.system, scene.engine, scene.initial);
+    sim.advance_to(warmup);
+    double shares[2][4] = {};
+    for (double t = warmup + 1; t <= warmup + span; t += 1) {
+        sim.advance_to(t);
+        for (int i = 0; i < sim.particle_count(); ++i) {
+            const auto v = sim.velocity_of(i);
+            const double rate = (std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2])) / width;
+            for (int c = 0; c < 2; ++c)
+                shares[c][bin_of(others_within(sim, i, kHalfWidths[c] * width))] += rate;
+        }
+    }
+    for (int c = 0; c < 2; ++c) {
+        const double total = shares[c][0] + shares[c][1] + shares[c][2] + shares[c][3];
+        for (int b = 0; b < 4; ++b)
+            std::printf("census_%scube%.1f_%s: %.3f\n", label, 2 * kHalfWidths[c], kBins[b],
+                        shares[c][b] / total);
+    }
+}
+
 constexpr const char* kParts[] = {"default",           "clustered", "thermal", "scaling",
-                                  "scaling-clustered", "cells",     "floors"};
+                                  "scaling-clustered", "cells",     "floors",  "census"};
 
 bool known_part(const char* name) {
     return std::any_of(std::begin(kParts), std::end(kParts),
@@ -240,6 +287,17 @@ void run_parts(bool quick, const char* only) {
         report_scaling(events, quick ? 500.0 : 2000.0, "clustered_", 0.40);
     if (wanted(only, "cells")) report_cell_sizes(events / 2, warmup);
     if (wanted(only, "floors")) report_floors(quick);
+    if (wanted(only, "census")) {
+        const double span = quick ? 100.0 : 500.0;
+        report_census("", scene, warmup, span);
+        report_census("clustered_", scene_with({"drive.vb=0.40"}), quick ? 500.0 : 4000.0, span);
+        for (const char* temperature : {"25", "4"})
+            report_census(
+                std::strcmp(temperature, "25") == 0 ? "thermal_" : "thermal_T4_",
+                scene_with({"drive.kind=thermal", std::string("drive.temperature=") + temperature,
+                            "small.count=300", "large.count=100"}),
+                warmup, span);
+    }
 }
 
 } // namespace
