@@ -94,6 +94,23 @@ TEST_CASE("bad scenes are refused with the file, the key and what is allowed", "
     require_refused("name = \"x\"\n[drive\n", "test.toml:2", "not valid TOML");
 }
 
+TEST_CASE("every sample interval is 0 or at least the duration x 1e-12", "[scene]") {
+    int intervals = 0;
+    for (const SceneKey& row : scene_keys()) {
+        if (!is_sample_interval(row)) continue;
+        ++intervals;
+        const std::string key(row.key);
+        CAPTURE(key);
+        // 1e-12 (1e-13 of the duration) is lost in the round-off of the times; 0 and 1e-10 are not.
+        const std::vector<std::string> duration{"output.duration=10"};
+        require_refused(default_scene_text(), key, ">= 1e-11", {duration[0], key + "=1e-12"});
+        CHECK_NOTHROW(read(default_scene_text(), {duration[0], key + "=0"}));
+        CHECK_NOTHROW(read(default_scene_text(), {duration[0], key + "=1e-10"}));
+    }
+    // count, frame, energy, checkpoint, profile
+    CHECK(intervals == 5);
+}
+
 TEST_CASE("command-line overrides (--set) reach any key, and unknown ones are refused", "[scene]") {
     const Scene s = read(default_scene_text(), {"drive.vb=0.88", "large.count=40", "name=other"});
     CHECK(s.system.drive.vb() == 0.88);

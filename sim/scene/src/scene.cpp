@@ -13,10 +13,6 @@
 namespace granclock {
 namespace {
 
-// A sample interval below this share of the run's duration is lost in the round-off of
-// the times it is added to, late in the run (double precision: 2.2e-16).
-constexpr double kFinestInterval = 1e-12;
-
 // The hole must lie within the divider.
 void check_hole(SceneReader& r, const Container& c) {
     const auto outside = [&](const char* axis, const char* size, double from, double to,
@@ -101,20 +97,17 @@ void check_initial(SceneReader& r, const Scene& scene) {
                       "must be at most container.height = " + std::to_string(height));
 }
 
-void check_intervals(SceneReader& r, const Outputs& o) {
-    const std::pair<const char*, double> intervals[] = {
-        {"output.count_interval", o.count_interval},
-        {"output.frame_interval", o.frame_interval},
-        {"output.energy_interval", o.energy_interval},
-        {"output.checkpoint_interval", o.checkpoint_interval},
-        {"output.profile_interval", o.profile_interval}};
-    for (const auto& [key, interval] : intervals)
-        if (interval > 0 && interval < kFinestInterval * o.duration)
-            throw r.error(key, "must be 0 (none) or " +
-                                   Range{kFinestInterval * o.duration}.describe() +
-                                   " (output.duration x 1e-12): a shorter interval is lost in "
-                                   "the round-off of the run's times, and samples pile up at one "
-                                   "time");
+void check_intervals(SceneReader& r, const Scene& scene) {
+    const double finest = kFinestIntervalShare * scene.outputs.duration;
+    for (const SceneKey& row : scene_keys()) {
+        if (!is_sample_interval(row)) continue;
+        const double interval = std::get<double>(row.get(scene));
+        if (interval > 0 && interval < finest)
+            throw r.error(std::string(row.key),
+                          "must be 0 (none) or " + Range{finest}.describe() +
+                              " (output.duration x 1e-12): a shorter interval is lost in the "
+                              "round-off of the run's times, and samples pile up at one time");
+    }
 }
 
 // A profile bin's sums are kept per sample: more bins than this cost memory and file
@@ -175,7 +168,7 @@ Scene read_scene(SceneReader& r) {
     scene.system.drive = read_drive(r);
     check_drive(r, scene.system);
     check_initial(r, scene);
-    check_intervals(r, scene.outputs);
+    check_intervals(r, scene);
     check_profile_bins(r, scene);
     check_cells(r, scene);
     return scene;

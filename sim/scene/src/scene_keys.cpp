@@ -18,7 +18,7 @@ namespace {
 // spheres of radius 1e-4 (1e-3 runs as fast), gravity 1e9 (1e5 takes 2 s), a box side
 // of 1e300 (1e6 takes 0.7 s), a rebase grid of 1e-300 (endless boundaries) or 1e6 (the
 // last checkpoint waits a million time units). The ranges keep an order of magnitude or
-// more from those. (Sample intervals: read_scene's kFinestInterval.)
+// more from those. (Sample intervals: kFinestIntervalShare, scene_keys.hpp.)
 constexpr Range kRadii{1e-3, 1e300};
 constexpr Range kBoxSides{0.0, 1e6, true, false};
 constexpr Range kGravity{0.0, 1e4, true, false};
@@ -43,7 +43,9 @@ SceneValue same_material_mass(const Scene& s) {
     return r * r * r;
 }
 
-constexpr const char* kIntervalDoc = "0 (none) or >= output.duration x 1e-12";
+// The rows of the sample intervals are those with this text, which states
+// kFinestIntervalShare.
+constexpr std::string_view kIntervalDoc = "0 (none) or >= output.duration x 1e-12";
 
 const SceneKey kKeys[] = {
     {"name", kAnyText, 0, 0, "", "letters, digits, `.` `_` `-` `+`, not starting with `.`",
@@ -349,6 +351,10 @@ std::string drive_rows() {
 
 std::span<const SceneKey> scene_keys() {
     return kKeys;
+}
+
+bool is_sample_interval(const SceneKey& row) {
+    return row.allowed_doc == kIntervalDoc;
 }
 
 std::span<const OtherTable> other_tables() {

@@ -45,6 +45,12 @@ struct SceneKey {
 // the [drive] keys are the drive table's (granclock/drives.hpp).
 std::span<const SceneKey> scene_keys();
 
+// A sample interval (output.count_interval and the like) is 0, for no samples, or at
+// least this share of output.duration: a shorter one is lost in the round-off of the
+// times it is added to late in the run (double precision: 2.2e-16).
+inline constexpr double kFinestIntervalShare = 1e-12;
+bool is_sample_interval(const SceneKey& row);
+
 // A table of another part of granclock, which the run does not read.
 struct OtherTable {
     std::string_view table; // "camera"
