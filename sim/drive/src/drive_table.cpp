@@ -45,11 +45,12 @@ void derive_sinusoid_speed(Drive& d) {
 
 constexpr DriveParameter kZeroAmplitudeKeys[] = {
     {"drive.vb", DriveValue::Vb,
-     "V_b, the speed of the floor's kick (v_b = 2 V_b); 0: a fixed floor", 0.72, true, 0,
+     "V_b, the speed of the floor's kick (v_b = 2 V_b); 0: a fixed floor", kPaperVb, true, 0,
      kFastestFloor},
 };
 constexpr DriveParameter kSawToothKeys[] = {
-    {"drive.vb", DriveValue::Vb, "V_b, the floor's rising speed", 0.72, false, 0, kFastestFloor},
+    {"drive.vb", DriveValue::Vb, "V_b, the floor's rising speed", kPaperVb, false, 0,
+     kFastestFloor},
     {"drive.amplitude", DriveValue::Amplitude,
      "A, the stroke, below the ceiling less a large diameter; period A / v_b", 0.1, false,
      kSmallestLinearStroke},
@@ -59,7 +60,7 @@ constexpr DriveParameter kThermalKeys[] = {
 };
 constexpr DriveParameter kSinusoidalKeys[] = {
     {"drive.vb", DriveValue::Vb,
-     "V_b, the peak speed A omega = 2 V_b; not together with drive.frequency", 0.72, false, 0,
+     "V_b, the peak speed A omega = 2 V_b; not together with drive.frequency", kPaperVb, false, 0,
      kFastestFloor},
     {"drive.amplitude", DriveValue::Amplitude,
      "A: the floor moves as A (1 - cos omega t), 2A below the ceiling less a large diameter", 0.1,
@@ -69,7 +70,7 @@ constexpr DriveParameter kSinusoidalKeys[] = {
      0.0, true, 0, 1e300, true},
 };
 constexpr DriveParameter kTriangleKeys[] = {
-    {"drive.vb", DriveValue::Vb, "V_b, the floor's speed up and down", 0.72, false, 0,
+    {"drive.vb", DriveValue::Vb, "V_b, the floor's speed up and down", kPaperVb, false, 0,
      kFastestFloor},
     {"drive.amplitude", DriveValue::Amplitude,
      "A, the stroke, below the ceiling less a large diameter; period 2A / v_b; 0: the limit "
