@@ -190,12 +190,6 @@ void report_cell_sizes(std::uint64_t events, double warmup) {
     }
 }
 
-// Where the cell crossings happen. Each sphere crosses cells at the rate of its speed
-// along each axis over the cell width, summed over the axes; that rate is shared out by
-// how many other spheres lie in the cube around its centre, of 1.5 and of 2.5 cell
-// widths each way (on average, the 3 x 3 x 3 and the 5 x 5 x 5 blocks of cells around
-// its cell). A structure that spends no event on a sphere alone in empty space can save
-// at most the share of crossings made with nobody around.
 // The other spheres in the cube of half-width `reach` around sphere i's centre.
 int others_within(const Simulator& sim, int i, double reach) {
     const auto x = sim.position_of(i);
@@ -208,6 +202,12 @@ int others_within(const Simulator& sim, int i, double reach) {
     return others;
 }
 
+// Where the cell crossings happen. Each sphere crosses cells at the rate of its speed
+// along each axis over the cell width, summed over the axes; that rate is shared out by
+// how many other spheres lie in the cube around its centre, of 1.5 and of 2.5 cell
+// widths each way (on average, the 3 x 3 x 3 and the 5 x 5 x 5 blocks of cells around
+// its cell). A structure that spends no event on a sphere alone in empty space can save
+// at most the share of crossings made with nobody around.
 void report_census(const char* label, const Scene& scene, double warmup, double span) {
     constexpr double kHalfWidths[] = {1.5, 2.5};
     constexpr const char* kBins[] = {"alone", "1to2", "3to8", "over8"};

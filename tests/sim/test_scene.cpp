@@ -102,10 +102,10 @@ TEST_CASE("every sample interval is 0 or at least the duration x 1e-12", "[scene
         const std::string key(row.key);
         CAPTURE(key);
         // 1e-12 (1e-13 of the duration) is lost in the round-off of the times; 0 and 1e-10 are not.
-        const std::vector<std::string> duration{"output.duration=10"};
-        require_refused(default_scene_text(), key, ">= 1e-11", {duration[0], key + "=1e-12"});
-        CHECK_NOTHROW(read(default_scene_text(), {duration[0], key + "=0"}));
-        CHECK_NOTHROW(read(default_scene_text(), {duration[0], key + "=1e-10"}));
+        const std::string duration = "output.duration=10";
+        require_refused(default_scene_text(), key, ">= 1e-11", {duration, key + "=1e-12"});
+        CHECK_NOTHROW(read(default_scene_text(), {duration, key + "=0"}));
+        CHECK_NOTHROW(read(default_scene_text(), {duration, key + "=1e-10"}));
     }
     // count, frame, energy, checkpoint, profile
     CHECK(intervals == 5);

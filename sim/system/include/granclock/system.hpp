@@ -55,13 +55,13 @@ enum class DriveKind {
 enum class DriveValue { Vb, Amplitude, Temperature, Frequency };
 inline constexpr int kDriveValueCount = 4;
 
-// A drive and the values it has. Reading a value the drive does not have throws
-// std::logic_error, so that no part of the program can take a default nobody set (the
-// model, captions and titles ask speed_scale(), which says "none" for a thermal floor).
 // The paper's V_b, where it reports the clock (Fig. 2(a2)): the default of every drive
 // that has a V_b.
 inline constexpr double kPaperVb = 0.72;
 
+// A drive and the values it has. Reading a value the drive does not have throws
+// std::logic_error, so that no part of the program can take a default nobody set (the
+// model, captions and titles ask speed_scale(), which says "none" for a thermal floor).
 class Drive {
   public:
     // The paper's drive: the zero-amplitude floor at V_b = 0.72.
