@@ -5,7 +5,7 @@
 //   model field SCENE --out F.h5             data of the paper's Fig. 3
 #include "commands.hpp"
 #include "file_names.hpp"
-#include "model_scene.hpp"
+#include "granclock/model_scene.hpp"
 #include "option_checks.hpp"
 #include "text_format.hpp"
 
@@ -33,12 +33,12 @@ struct ModelArgs {
     bool json = false;
 };
 
-using Loaded = ModelScene;
+using Loaded = flux::ModelScene;
 
 Loaded load(const ModelArgs& a) {
     if (a.scene.empty()) throw InputError("model: give a SCENE file (granclock model SCENE)");
     require_separate_outputs({{"scene", a.scene}}, {{"--out", a.out}});
-    Loaded l = load_model_scene(a.scene, a.sets, a.D, a.vb);
+    Loaded l = flux::load_model_scene(a.scene, a.sets, a.D, a.vb);
     if (!a.method.empty())
         l.settings.attractor.integration.method = flux::method_from_string(a.method);
     return l;

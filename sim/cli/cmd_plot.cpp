@@ -4,7 +4,6 @@
 // The figures are granclock_figures'; this file parses the flags, reads the run or the
 // scenes, and says what was written.
 #include "commands.hpp"
-#include "model_scene.hpp"
 #include "option_checks.hpp"
 #include "size_option.hpp"
 
@@ -15,7 +14,6 @@
 #include "granclock/runfile.hpp"
 #include "granclock/sweep_figures.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -47,10 +45,6 @@ SeriesFigures series_request(const PlotArgs& a) {
     return {a.counts, a.orbit, a.from, a.to, a.smooth, size_of(a), a.title};
 }
 
-FluxScene flux_scene_of(const ModelScene& loaded) {
-    return {loaded.scene.system, loaded.scene.initial, loaded.settings, loaded.parameters};
-}
-
 void report(const std::vector<WrittenFigure>& written) {
     for (const WrittenFigure& figure : written)
         if (figure.holds.empty())
@@ -73,9 +67,9 @@ std::string drive_title(const Drive& drive) {
 // run's own scene at its V_b.
 void write_counts_with_model(const PlotArgs& a, const RunReader& run, const CountSeries& all) {
     SceneReader reader(run.header().scene_text, a.run_file + " (scene)", {});
-    const ModelScene loaded = read_model_scene(reader, {}, {});
+    const flux::ModelScene loaded = flux::read_model_scene(reader, {}, {});
     const std::string title = a.title.value_or(drive_title(run.header().scene.system.drive));
-    report({save_counts_with_model(series_request(a), all, title, flux_scene_of(loaded))});
+    report({save_counts_with_model(series_request(a), all, title, loaded)});
 }
 
 int plot_run(const PlotArgs& a) {
@@ -103,8 +97,8 @@ int plot_run(const PlotArgs& a) {
 
 int plot_model(const PlotArgs& a) {
     if (a.with_model) throw InputError("plot: --with-model goes with a RUN file, not --model");
-    const ModelScene loaded = load_model_scene(a.model_scene, a.sets, a.D, a.vb);
-    report(save_model_figures(flux_scene_of(loaded), a.flow, series_request(a)));
+    const flux::ModelScene loaded = flux::load_model_scene(a.model_scene, a.sets, a.D, a.vb);
+    report(save_model_figures(loaded, a.flow, series_request(a)));
     return 0;
 }
 
@@ -115,7 +109,7 @@ int plot_phase_diagram(const PlotArgs& a) {
     if (!a.counts.empty() || !a.orbit.empty() || !a.flow.empty() || !a.sets.empty() || a.D || a.vb)
         throw InputError("plot: --phase-diagram goes with a results file only (and --model)");
     const ModelReader read_model = [](const std::string& scene) {
-        return flux_scene_of(load_model_scene(scene, {}, {}, {}));
+        return flux::load_model_scene(scene, {}, {}, {});
     };
     report({save_sweep_figure(a.phase_diagram, a.run_file, a.model_scene, size_of(a), read_model)});
     return 0;

@@ -6,7 +6,6 @@ granclock_add_test(test_video
   SOURCES test_movie_writer.cpp test_movie_settings.cpp test_movie_frame.cpp test_pipeline.cpp
   LIBS granclock_video LABELS unit)
 # Tests of granclock_figures: the conversions and the figures written as PNG; the model's
-# scenes read as the program reads them (sim/cli/model_scene.hpp).
+# scenes read as the program reads them (granclock/model_scene.hpp).
 granclock_add_test(test_figures SOURCES test_figures.cpp
   LIBS granclock_figures granclock_png LABELS unit)
-target_include_directories(test_figures PRIVATE ${PROJECT_SOURCE_DIR}/sim/cli)

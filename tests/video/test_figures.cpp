@@ -7,7 +7,7 @@
 #include "granclock/png.hpp"
 #include "granclock/sweep_figures.hpp"
 
-#include "model_scene.hpp" // the program's reading of a scene for the model
+#include "granclock/model_scene.hpp"
 #include "scratch_folder.hpp"
 
 #include <catch2/catch.hpp>
@@ -21,9 +21,9 @@ namespace {
 
 const std::string kModelScene = std::string(GRANCLOCK_SOURCE_DIR) + "/scenes/fig5-point.toml";
 
-FluxScene flux_scene(const std::string& file) {
-    const cli::ModelScene m = cli::load_model_scene(file, {}, {}, {});
-    return {m.scene.system, m.scene.initial, m.settings, m.parameters};
+// A scene read for the model, as the program reads one.
+flux::ModelScene model_scene(const std::string& file) {
+    return flux::load_model_scene(file, {}, {}, {});
 }
 
 // A PNG of `path` of `width_pt` points at 300 dpi.
@@ -158,7 +158,7 @@ TEST_CASE("a count series' figures: counts and orbit inside the window, as PNG",
 
 TEST_CASE("a scene's flux model: its flow diagram, its counts, and Fig. 2 whole", "[figures]") {
     const test::ScratchFolder scratch("figures-model");
-    const FluxScene model = flux_scene(kModelScene);
+    const flux::ModelScene model = model_scene(kModelScene);
     SeriesFigures request;
     request.counts = scratch.file("model-counts.png");
     const auto written = save_model_figures(model, scratch.file("flow.png"), request);
@@ -180,7 +180,7 @@ TEST_CASE("a sweep's figure: a line of states over one axis, Fig. 5 over phi2 an
     const ModelReader read_model = [&](const std::string& scene) {
         ++models_read;
         CHECK(scene == kModelScene); // the sweep's base scene
-        return flux_scene(scene);
+        return model_scene(scene);
     };
     const std::string line = results_of(scratch, "\"drive.vb\" = [0.4, 0.5]");
     const WrittenFigure drawn =

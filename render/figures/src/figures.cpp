@@ -61,9 +61,9 @@ std::string model_title(const flux::Parameters& parameters) {
 }
 
 // The model's time series (Fig. 2(b)) from the scene's [initial] fractions.
-CountSeries model_series(const FluxScene& model) {
+CountSeries model_series(const flux::ModelScene& model) {
     const flux::FluxModel flux_model(model.parameters);
-    const auto run = flux::find_attractor(flux_model, flux::initial_state(model.initial),
+    const auto run = flux::find_attractor(flux_model, flux::initial_state(model.scene.initial),
                                           model.settings.attractor);
     return count_series(run.trajectory);
 }
@@ -163,7 +163,7 @@ std::vector<WrittenFigure> save_series_figures(const SeriesFigures& request, con
 }
 
 WrittenFigure save_counts_with_model(const SeriesFigures& request, const CountSeries& run,
-                                     const std::string& own_title, const FluxScene& model) {
+                                     const std::string& own_title, const flux::ModelScene& model) {
     const Window window(request);
     CountPlotOptions below;
     below.title = model_title(model.parameters);
@@ -175,7 +175,8 @@ WrittenFigure save_counts_with_model(const SeriesFigures& request, const CountSe
     return {request.counts, samples(series.size()) + " and the flux model"};
 }
 
-std::vector<WrittenFigure> save_model_figures(const FluxScene& model, const std::string& flow,
+std::vector<WrittenFigure> save_model_figures(const flux::ModelScene& model,
+                                              const std::string& flow,
                                               const SeriesFigures& request) {
     const std::string title = model_title(model.parameters);
     std::vector<WrittenFigure> written;

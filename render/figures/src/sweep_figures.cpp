@@ -77,13 +77,13 @@ std::pair<double, double> cycle_window(const flux::Scan& coarse) {
 
 // The model's states at one phi2 over D, its Hopf point, and the periods of its cycles
 // (sampled finely across the window where it may oscillate, too narrow for the grid).
-void add_model_column(PhaseFigure& figure, const FluxScene& base, double phi2,
+void add_model_column(PhaseFigure& figure, const flux::ModelScene& base, double phi2,
                       Polyline& hopf_line) {
-    System system = base.system;
+    System system = base.scene.system;
     const int total = system.particle_count();
     system.species[kLarge].count = static_cast<int>(std::lround(phi2 * total));
     system.species[kSmall].count = total - system.species[kLarge].count;
-    const flux::State start = flux::initial_state(base.initial);
+    const flux::State start = flux::initial_state(base.scene.initial);
     const flux::Scan coarse = flux::scan(system, flux::ScanVariable::D, kDFrom, kDTo, kDStep, start,
                                          base.settings.attractor);
     for (const auto& point : coarse.points)
@@ -102,8 +102,8 @@ void add_model_column(PhaseFigure& figure, const FluxScene& base, double phi2,
     if (!curve.points.empty()) figure.model_period.curves.push_back(std::move(curve));
 }
 
-void add_model(PhaseFigure& figure, const std::vector<CellResult>& cells, const FluxScene& base,
-               const std::string& file) {
+void add_model(PhaseFigure& figure, const std::vector<CellResult>& cells,
+               const flux::ModelScene& base, const std::string& file) {
     double low = 1, high = 0;
     for (const CellResult& cell : cells) {
         low = std::min(low, parameter(cell, "phi2", file));

@@ -7,6 +7,7 @@
 
 #include "granclock/engine_types.hpp"
 #include "granclock/flux_io.hpp"
+#include "granclock/model_scene.hpp"
 #include "granclock/plot.hpp"
 
 #include <optional>
@@ -31,15 +32,6 @@ std::vector<Polyline> chain_points(const std::vector<flux::State>& points, doubl
 FlowPlot flow_plot_of(const flux::FlowDiagram& diagram, int nullcline_samples);
 
 // ---- Figures --------------------------------------------------------------------------
-
-// What the figures need of a scene's flux model: the system and first state of the scene,
-// its [model] table, and the model's parameters (D or V_b as given).
-struct FluxScene {
-    System system;
-    InitialState initial;
-    flux::ModelSettings settings;
-    flux::Parameters parameters;
-};
 
 // The count series figures asked for, and how they are shown.
 struct SeriesFigures {
@@ -68,10 +60,11 @@ std::vector<WrittenFigure> save_series_figures(const SeriesFigures& request,
 // them the flux model of the run's own scene (its time series from the scene's
 // [initial] fractions).
 WrittenFigure save_counts_with_model(const SeriesFigures& request, const CountSeries& run,
-                                     const std::string& own_title, const FluxScene& model);
+                                     const std::string& own_title, const flux::ModelScene& model);
 
 // The model's flow diagram to `flow` (when not empty), then its count series figures.
-std::vector<WrittenFigure> save_model_figures(const FluxScene& model, const std::string& flow,
+std::vector<WrittenFigure> save_model_figures(const flux::ModelScene& model,
+                                              const std::string& flow,
                                               const SeriesFigures& request);
 
 } // namespace granclock

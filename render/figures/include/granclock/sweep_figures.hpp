@@ -16,7 +16,7 @@
 namespace granclock {
 
 // Reads a scene file for the flux model, as the program reads one (its [model] table).
-using ModelReader = std::function<FluxScene(const std::string& scene_file)>;
+using ModelReader = std::function<flux::ModelScene(const std::string& scene_file)>;
 
 // Fig. 5 from the results file, the model of `model_scene` (read with `read_model`), or
 // of the sweep's base scene when that is empty. InputError without the axes phi2 and

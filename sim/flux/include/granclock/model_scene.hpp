@@ -1,30 +1,32 @@
-// A scene read for the flux model (granclock model, granclock plot --model): the
-// simulator's tables, the [model] table, and the drawing tables skipped.
+// A scene read for the flux model (granclock model, granclock plot --model, the
+// figures): the simulator's tables, the [model] table, and the drawing tables skipped.
 #pragma once
 
 #include "granclock/flux_io.hpp"
 #include "granclock/scene.hpp"
+#include "granclock/scene_keys.hpp"
 
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace granclock::cli {
+namespace granclock::flux {
 
 struct ModelScene {
     Scene scene;
-    flux::ModelSettings settings;
-    flux::Parameters parameters;
+    ModelSettings settings;
+    Parameters parameters;
 };
 
-// D or V_b, when given, replace what the scene's drive implies (flux::parameters_of).
+// D or V_b, when given, replace what the scene's drive implies (parameters_of).
 inline ModelScene read_model_scene(SceneReader& reader, std::optional<double> D,
                                    std::optional<double> vb) {
-    ModelScene loaded{read_scene(reader), flux::read_model_settings(reader), {}};
-    for (const char* table : {"output", "engine", "camera", "colours", "movie", "stills"})
+    ModelScene loaded{read_scene(reader), read_model_settings(reader), {}};
+    for (const char* table : {"output", "engine"})
         reader.skip(table);
+    skip_other_tables(reader, "pictures");
     reader.finish();
-    loaded.parameters = flux::parameters_of(loaded.scene.system, D, vb);
+    loaded.parameters = parameters_of(loaded.scene.system, D, vb);
     loaded.parameters.temperature_law = loaded.settings.temperature_law;
     return loaded;
 }
@@ -35,4 +37,4 @@ inline ModelScene load_model_scene(const std::string& path, const std::vector<st
     return read_model_scene(reader, D, vb);
 }
 
-} // namespace granclock::cli
+} // namespace granclock::flux
