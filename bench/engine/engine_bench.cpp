@@ -16,6 +16,7 @@
 #include "bench_timing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -190,50 +191,79 @@ void report_cell_sizes(std::uint64_t events, double warmup) {
     }
 }
 
-// The other spheres in the cube of half-width `reach` around sphere i's centre.
-int others_within(const Simulator& sim, int i, double reach) {
-    const auto x = sim.position_of(i);
-    int others = 0;
-    for (int j = 0; j < sim.particle_count(); ++j) {
-        const auto y = sim.position_of(j);
-        others += j != i && std::abs(x[0] - y[0]) < reach && std::abs(x[1] - y[1]) < reach &&
-                  std::abs(x[2] - y[2]) < reach;
-    }
-    return others;
-}
-
 // Where the cell crossings happen. Each sphere crosses cells at the rate of its speed
 // along each axis over the cell width, summed over the axes; that rate is shared out by
 // how many other spheres lie in the cube around its centre, of 1.5 and of 2.5 cell
 // widths each way (on average, the 3 x 3 x 3 and the 5 x 5 x 5 blocks of cells around
 // its cell). A structure that spends no event on a sphere alone in empty space can save
 // at most the share of crossings made with nobody around.
-void report_census(const char* label, const Scene& scene, double warmup, double span) {
-    constexpr double kHalfWidths[] = {1.5, 2.5};
-    constexpr const char* kBins[] = {"alone", "1to2", "3to8", "over8"};
+constexpr double kCensusHalfWidths[] = {1.5, 2.5};
+using CensusShares = std::array<std::array<double, 4>, 2>; // [cube][bin]
+
+// Adds each sphere's crossing rate to the bin of its neighbours in each cube.
+void add_census_sample(const Simulator& sim, double width, CensusShares& shares) {
     const auto bin_of = [](int others) {
         return others == 0 ? 0 : others <= 2 ? 1 : others <= 8 ? 2 : 3;
     };
+    std::vector<std::array<double, 3>> x;
+    for (int i = 0; i < sim.particle_count(); ++i)
+        x.push_back(sim.position_of(i));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        std::array<int, 2> others{};
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            const double apart = std::max({std::abs(x[i][0] - x[j][0]), std::abs(x[i][1] - x[j][1]),
+                                           std::abs(x[i][2] - x[j][2])});
+            for (int c = 0; c < 2; ++c)
+                others[c] += j != i && apart < kCensusHalfWidths[c] * width;
+        }
+        const auto v = sim.velocity_of(static_cast<int>(i));
+        const double rate = (std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2])) / width;
+        for (int c = 0; c < 2; ++c)
+            shares[c][bin_of(others[c])] += rate;
+    }
+}
+
+void report_census(const char* label, const Scene& scene, double warmup, double span) {
+    constexpr const char* kBins[] = {"alone", "1to2", "3to8", "over8"};
     const double width =
         scene.engine.cell_size > 0 ? scene.engine.cell_size : 2 * scene.system.max_radius();
     Simulator sim(scene.system, scene.engine, scene.initial);
     sim.advance_to(warmup);
-    double shares[2][4] = {};
+    CensusShares shares{};
     for (double t = warmup + 1; t <= warmup + span; t += 1) {
         sim.advance_to(t);
-        for (int i = 0; i < sim.particle_count(); ++i) {
-            const auto v = sim.velocity_of(i);
-            const double rate = (std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2])) / width;
-            for (int c = 0; c < 2; ++c)
-                shares[c][bin_of(others_within(sim, i, kHalfWidths[c] * width))] += rate;
-        }
+        add_census_sample(sim, width, shares);
     }
     for (int c = 0; c < 2; ++c) {
         const double total = shares[c][0] + shares[c][1] + shares[c][2] + shares[c][3];
         for (int b = 0; b < 4; ++b)
-            std::printf("census_%scube%.1f_%s: %.3f\n", label, 2 * kHalfWidths[c], kBins[b],
+            std::printf("census_%scube%.1f_%s: %.3f\n", label, 2 * kCensusHalfWidths[c], kBins[b],
                         shares[c][b] / total);
     }
+}
+
+// The states measured, each with the part of the benchmark it belongs to: the default
+// gas; the same spheres clustered (ASC at V_b = 0.40), a dense, collisional state; and
+// 300 small and 100 large spheres on a thermal floor at T = 25 and at T = 4, e = 0.9, in
+// the paper's box.
+struct MeasuredState {
+    const char* part;
+    std::string label;
+    Scene scene;
+    double warmup;
+};
+
+std::vector<MeasuredState> measured_states(bool quick, double warmup) {
+    std::vector<MeasuredState> states{
+        {"default", "", scene_with({}), warmup},
+        {"clustered", "clustered_", scene_with({"drive.vb=0.40"}), quick ? 500.0 : 4000.0}};
+    for (const std::string temperature : {"25", "4"})
+        states.push_back({"thermal",
+                          temperature == "25" ? "thermal_" : "thermal_T" + temperature + "_",
+                          scene_with({"drive.kind=thermal", "drive.temperature=" + temperature,
+                                      "small.count=300", "large.count=100"}),
+                          warmup});
+    return states;
 }
 
 constexpr const char* kParts[] = {"default",           "clustered", "thermal", "scaling",
@@ -261,43 +291,24 @@ void run_parts(bool quick, const char* only) {
     const int repeats = quick ? 3 : 5;
     const double warmup = quick ? 50.0 : 300.0;
 
-    const Scene scene = scene_with({});
-    if (wanted(only, "default")) {
-        std::printf("scene: %s (N = %d, V_b = %.2f)\n", scene.name.c_str(),
-                    scene.system.particle_count(), scene.system.drive.vb());
-        report_scene("", scene, warmup, events, repeats, true);
+    const std::vector<MeasuredState> states = measured_states(quick, warmup);
+    for (const MeasuredState& state : states) {
+        if (!wanted(only, state.part)) continue;
+        const bool is_default = state.label.empty();
+        if (is_default)
+            std::printf("scene: %s (N = %d, V_b = %.2f)\n", state.scene.name.c_str(),
+                        state.scene.system.particle_count(), state.scene.system.drive.vb());
+        report_scene(state.label.c_str(), state.scene, state.warmup, events, repeats, is_default);
     }
-    // The same spheres clustered (ASC at V_b = 0.40): a dense, collisional state.
-    if (wanted(only, "clustered"))
-        report_scene("clustered_", scene_with({"drive.vb=0.40"}), quick ? 500.0 : 4000.0, events,
-                     repeats, false);
-    // 300 small and 100 large spheres on a thermal floor, e = 0.9, in the paper's box.
-    for (const char* temperature : {"25", "4"})
-        if (wanted(only, "thermal")) {
-            const std::string label = std::strcmp(temperature, "25") == 0
-                                          ? "thermal_"
-                                          : std::string("thermal_T") + temperature + "_";
-            const Scene thermal =
-                scene_with({"drive.kind=thermal", std::string("drive.temperature=") + temperature,
-                            "small.count=300", "large.count=100"});
-            report_scene(label.c_str(), thermal, warmup, events, repeats, false);
-        }
-    if (wanted(only, "scaling")) report_scaling(events, warmup, "", scene.system.drive.vb());
+    if (wanted(only, "scaling"))
+        report_scaling(events, warmup, "", states.front().scene.system.drive.vb());
     if (wanted(only, "scaling-clustered"))
         report_scaling(events, quick ? 500.0 : 2000.0, "clustered_", 0.40);
     if (wanted(only, "cells")) report_cell_sizes(events / 2, warmup);
     if (wanted(only, "floors")) report_floors(quick);
-    if (wanted(only, "census")) {
-        const double span = quick ? 100.0 : 500.0;
-        report_census("", scene, warmup, span);
-        report_census("clustered_", scene_with({"drive.vb=0.40"}), quick ? 500.0 : 4000.0, span);
-        for (const char* temperature : {"25", "4"})
-            report_census(
-                std::strcmp(temperature, "25") == 0 ? "thermal_" : "thermal_T4_",
-                scene_with({"drive.kind=thermal", std::string("drive.temperature=") + temperature,
-                            "small.count=300", "large.count=100"}),
-                warmup, span);
-    }
+    if (wanted(only, "census"))
+        for (const MeasuredState& state : states)
+            report_census(state.label.c_str(), state.scene, state.warmup, quick ? 100.0 : 500.0);
 }
 
 } // namespace
