@@ -3,7 +3,7 @@
 #include "commands.hpp"
 #include "flux_report.hpp"
 #include "option_checks.hpp"
-#include "text_format.hpp"
+#include "granclock/text_format.hpp"
 
 #include "granclock/population_json.hpp"
 #include "granclock/runfile.hpp"

@@ -2,7 +2,7 @@
 // ParaView (XDMF on the run file); its count series as CSV.
 #include "commands.hpp"
 #include "file_names.hpp"
-#include "text_format.hpp"
+#include "granclock/text_format.hpp"
 
 #include "granclock/export.hpp"
 #include "granclock/input_file.hpp"

@@ -4,7 +4,7 @@
 #include "commands.hpp"
 #include "flux_report.hpp"
 #include "option_checks.hpp"
-#include "text_format.hpp"
+#include "granclock/text_format.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/flux.hpp"

@@ -7,7 +7,7 @@
 #include "file_names.hpp"
 #include "granclock/model_scene.hpp"
 #include "option_checks.hpp"
-#include "text_format.hpp"
+#include "granclock/text_format.hpp"
 
 #include "granclock/flux_io.hpp"
 #include "granclock/input_file.hpp"

@@ -68,8 +68,8 @@ std::string drive_title(const Drive& drive) {
 void write_counts_with_model(const PlotArgs& a, const RunReader& run, const CountSeries& all) {
     SceneReader reader(run.header().scene_text, a.run_file + " (scene)", {});
     const flux::ModelScene loaded = flux::read_model_scene(reader, {}, {});
-    const std::string title = a.title.value_or(drive_title(run.header().scene.system.drive));
-    report({save_counts_with_model(series_request(a), all, title, loaded)});
+    report({save_counts_with_model(series_request(a), all,
+                                   drive_title(run.header().scene.system.drive), loaded)});
 }
 
 int plot_run(const PlotArgs& a) {
@@ -90,8 +90,7 @@ int plot_run(const PlotArgs& a) {
     }
     // Integer counts: the raw orbit is a staircase, a moving average over a fiftieth
     // of the span makes it a curve.
-    if (!rest.counts.empty() || !rest.orbit.empty())
-        write_series_plots(rest, series, drive_title(run.header().scene.system.drive), 1.0 / 50);
+    write_series_plots(rest, series, drive_title(run.header().scene.system.drive), 1.0 / 50);
     return 0;
 }
 

@@ -5,7 +5,7 @@
 #include "movie_plan.hpp"
 #include "option_checks.hpp"
 #include "size_option.hpp"
-#include "text_format.hpp"
+#include "granclock/text_format.hpp"
 
 #include "granclock/capture.hpp"
 #include "granclock/errors.hpp"

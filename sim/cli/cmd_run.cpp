@@ -4,7 +4,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "run_media.hpp"
-#include "text_format.hpp"
+#include "granclock/text_format.hpp"
 
 #include "granclock/atomic_file.hpp"
 #include "granclock/input_file.hpp"

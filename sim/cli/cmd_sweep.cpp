@@ -3,7 +3,7 @@
 // this file parses the flags and says what they did.
 #include "commands.hpp"
 #include "option_checks.hpp"
-#include "text_format.hpp"
+#include "granclock/text_format.hpp"
 
 #include "granclock/errors.hpp"
 #include "granclock/interrupt.hpp"

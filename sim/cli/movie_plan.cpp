@@ -1,6 +1,6 @@
 #include "movie_plan.hpp"
 
-#include "text_format.hpp"
+#include "granclock/text_format.hpp"
 
 #include "granclock/errors.hpp"
 

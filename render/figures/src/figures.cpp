@@ -1,6 +1,7 @@
 #include "granclock/figures.hpp"
 
 #include "granclock/errors.hpp"
+#include "granclock/text_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -66,10 +67,6 @@ CountSeries model_series(const flux::ModelScene& model) {
     const auto run = flux::find_attractor(flux_model, flux::initial_state(model.scene.initial),
                                           model.settings.attractor);
     return count_series(run.trajectory);
-}
-
-std::string samples(std::size_t count) {
-    return std::to_string(count) + " samples";
 }
 
 } // namespace
@@ -141,6 +138,7 @@ FlowPlot flow_plot_of(const flux::FlowDiagram& f, int nullcline_samples) {
 std::vector<WrittenFigure> save_series_figures(const SeriesFigures& request, const CountSeries& all,
                                                const std::string& own_title,
                                                double smoothing_share) {
+    if (request.counts.empty() && request.orbit.empty()) return {};
     const std::string title = request.title.value_or(own_title);
     const Window window(request);
     const CountSeries series = window.cut(all);
@@ -148,7 +146,7 @@ std::vector<WrittenFigure> save_series_figures(const SeriesFigures& request, con
     if (!request.counts.empty()) {
         save_count_plot(request.counts, series, window.count_options(title),
                         request.size.value_or(FigureSize{}));
-        written.push_back({request.counts, samples(series.size())});
+        written.push_back({request.counts, count_of(series.size(), "sample")});
     }
     if (!request.orbit.empty()) {
         OrbitPlotOptions o;
@@ -172,7 +170,7 @@ WrittenFigure save_counts_with_model(const SeriesFigures& request, const CountSe
                      {{series, window.count_options(request.title.value_or(own_title))},
                       {model_series(model), below}},
                      request.size.value_or(FigureSize{360, 432}));
-    return {request.counts, samples(series.size()) + " and the flux model"};
+    return {request.counts, count_of(series.size(), "sample") + " and the flux model"};
 }
 
 std::vector<WrittenFigure> save_model_figures(const flux::ModelScene& model,
@@ -186,13 +184,10 @@ std::vector<WrittenFigure> save_model_figures(const flux::ModelScene& model,
                                         model.settings.nullcline_samples);
         diagram.title = request.title.value_or(title);
         save_flow_plot(flow, diagram, request.size.value_or(FigureSize{252, 252}));
-        const std::size_t points = diagram.fixed_points.size();
-        written.push_back(
-            {flow, std::to_string(points) + (points == 1 ? " fixed point" : " fixed points")});
+        written.push_back({flow, count_of(diagram.fixed_points.size(), "fixed point")});
     }
-    if (!request.counts.empty() || !request.orbit.empty())
-        for (WrittenFigure& figure : save_series_figures(request, model_series(model), title, 0.0))
-            written.push_back(std::move(figure)); // the model's series is smooth already
+    for (WrittenFigure& figure : save_series_figures(request, model_series(model), title, 0.0))
+        written.push_back(std::move(figure)); // the model's series is smooth already
     return written;
 }
 

@@ -50,7 +50,8 @@ struct WrittenFigure {
 
 // The counts and the orbit of `series` inside the window, titled `own_title` unless the
 // request gives one. The orbit's moving average is, unless the request gives it, the
-// share `smoothing_share` of the span shown. InputError for an empty window.
+// share `smoothing_share` of the span shown. InputError for an empty window; none when
+// the request asks for neither.
 std::vector<WrittenFigure> save_series_figures(const SeriesFigures& request,
                                                const CountSeries& series,
                                                const std::string& own_title,

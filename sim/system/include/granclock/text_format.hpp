@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-namespace granclock::cli {
+namespace granclock {
 
 // 1234567 -> "1 234 567", grouped by spaces as the docs write numbers.
 inline std::string grouped(long long n) {
@@ -39,4 +39,4 @@ inline std::string per_second(double rate, const std::string& unit) {
     return text;
 }
 
-} // namespace granclock::cli
+} // namespace granclock
