@@ -154,7 +154,7 @@ std::vector<WrittenFigure> save_series_figures(const SeriesFigures& request, con
         o.mark_last_point = false; // a file has no "now"
         o.smoothing =
             request.smooth.value_or((series.time.back() - series.time.front()) * smoothing_share);
-        save_orbit(request.orbit, series, o, request.size.value_or(FigureSize{252, 252}));
+        save_orbit(request.orbit, series, o, request.size.value_or(kSquareFigure));
         written.push_back({request.orbit, ""});
     }
     return written;
@@ -169,7 +169,7 @@ WrittenFigure save_counts_with_model(const SeriesFigures& request, const CountSe
     save_count_plots(request.counts,
                      {{series, window.count_options(request.title.value_or(own_title))},
                       {model_series(model), below}},
-                     request.size.value_or(FigureSize{360, 432}));
+                     request.size.value_or(kStackedCountsFigure));
     return {request.counts, count_of(series.size(), "sample") + " and the flux model"};
 }
 
@@ -183,7 +183,7 @@ std::vector<WrittenFigure> save_model_figures(const flux::ModelScene& model,
         FlowPlot diagram = flow_plot_of(flux::flow_diagram(flux_model, model.settings),
                                         model.settings.nullcline_samples);
         diagram.title = request.title.value_or(title);
-        save_flow_plot(flow, diagram, request.size.value_or(FigureSize{252, 252}));
+        save_flow_plot(flow, diagram, request.size.value_or(kSquareFigure));
         written.push_back({flow, count_of(diagram.fixed_points.size(), "fixed point")});
     }
     for (WrittenFigure& figure : save_series_figures(request, model_series(model), title, 0.0))

@@ -187,10 +187,10 @@ WrittenFigure save_sweep_figure(const std::string& path, const std::string& resu
         const std::string key =
             varying.empty() ? cells.front().parameters.front().first : varying.front();
         save_sweep_line_figure(path, sweep_line_of(cells, key, results_h5),
-                               size.value_or(FigureSize{612, 432}));
+                               size.value_or(kSweepLineFigure));
     } else {
         save_phase_figure(path, phase_figure_of(results_h5, model_scene, read_model),
-                          size.value_or(FigureSize{612, 540}));
+                          size.value_or(kPhaseFigure));
     }
     return {path, ""};
 }

@@ -55,14 +55,18 @@ struct SweepLineFigure {
 struct SweepLineMaps {
     DataToDevice states, periods; // where data go in each panel, in the file's units
 };
+// The sweep figures' own sizes: the state-and-period line, and Fig. 5.
+inline constexpr FigureSize kSweepLineFigure{612, 432};
+inline constexpr FigureSize kPhaseFigure{612, 540};
+
 SweepLineMaps save_sweep_line_figure(const std::string& path, const SweepLineFigure& figure,
-                                     FigureSize size = {612, 432});
+                                     FigureSize size = kSweepLineFigure);
 
 // The states a marker can show, in legend order.
 const std::vector<std::string>& state_names();
 
 void save_phase_figure(const std::string& path, const PhaseFigure& figure,
-                       FigureSize size = {612, 540});
+                       FigureSize size = kPhaseFigure);
 
 // A PeriodPlot alone on a page: labelled curves of any (x, y) points, such as an error
 // against a cost (for a log axis pass log10 values with a label that says so). Returns

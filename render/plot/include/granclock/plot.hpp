@@ -144,6 +144,10 @@ struct FigureSize {
     double width_pt = 360;  // 5 inches
     double height_pt = 252; // 3.5 inches
 };
+// The figures' own sizes beside the default: a square panel (orbit, flow diagram, flux
+// comparison), and two count plots stacked (the paper's Fig. 2, the model below the run).
+inline constexpr FigureSize kSquareFigure{252, 252};
+inline constexpr FigureSize kStackedCountsFigure{360, 432};
 void save_count_plot(const std::string& path, const CountSeries& series,
                      const CountPlotOptions& options = {}, FigureSize size = {});
 // Count plots stacked on one page, each a share of its height (the paper's Fig. 2: the
@@ -154,11 +158,12 @@ struct CountPanel {
 };
 std::vector<DataToDevice> save_count_plots(const std::string& path,
                                            const std::vector<CountPanel>& panels,
-                                           FigureSize size = {360, 432});
+                                           FigureSize size = kStackedCountsFigure);
 void save_orbit(const std::string& path, const CountSeries& series,
-                const OrbitPlotOptions& options = {}, FigureSize size = {252, 252});
-void save_flow_plot(const std::string& path, const FlowPlot& diagram, FigureSize size = {252, 252});
+                const OrbitPlotOptions& options = {}, FigureSize size = kSquareFigure);
+void save_flow_plot(const std::string& path, const FlowPlot& diagram,
+                    FigureSize size = kSquareFigure);
 void save_flux_comparison(const std::string& path, const FluxComparison& comparison,
-                          FigureSize size = {252, 252});
+                          FigureSize size = kSquareFigure);
 
 } // namespace granclock
