@@ -44,15 +44,6 @@ PointResult analyse(const Sweep& sweep, const SweepPoint& point, const std::stri
     return result;
 }
 
-PointResult failed(const SweepPoint& point, int exit_status, const std::string& message) {
-    PointResult result;
-    result.index = point.index;
-    result.name = point.name;
-    result.exit_status = exit_status;
-    result.message = message;
-    return result;
-}
-
 // The finished run continued to `duration`, or nothing when it lasts that long already.
 std::optional<Run> continue_run(const std::string& path, double duration) {
     if (!has_resumable_checkpoint(partial_path(path)) &&
@@ -103,9 +94,9 @@ std::optional<PointResult> run_point(const Sweep& sweep, const SweepPoint& point
         result = analyse(sweep, point, path);
         result.wall_seconds = progress.wall_seconds;
     } catch (const InputError& e) {
-        result = failed(point, 2, e.what());
+        result = failed_point(point, 2, e.what());
     } catch (const RunError& e) {
-        result = failed(point, 1, e.what());
+        result = failed_point(point, 1, e.what());
     }
     write_point_result(point_result_path(sweep, point), result);
     return result;

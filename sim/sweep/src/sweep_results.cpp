@@ -206,6 +206,15 @@ std::vector<PointResult> read_point_results(const Sweep& sweep) {
     return results;
 }
 
+PointResult failed_point(const SweepPoint& point, int exit_status, const std::string& message) {
+    PointResult result;
+    result.index = point.index;
+    result.name = point.name;
+    result.exit_status = exit_status;
+    result.message = message;
+    return result;
+}
+
 // The point's own keys beside its summary's (population_json.hpp).
 void write_point_result(const std::string& path, const PointResult& r) {
     json j = r.summary;

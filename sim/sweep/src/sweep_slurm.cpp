@@ -103,13 +103,10 @@ void record_lost_tasks(const Sweep& sweep, const std::string& job) {
     for (const auto& point : sweep.points) {
         const std::string path = point_result_path(sweep, point);
         if (read_point_result(path)) continue;
-        PointResult result;
-        result.index = point.index;
-        result.name = point.name;
-        result.exit_status = 1;
-        result.message = "the Slurm task ended without an outcome (see " + sweep.folder +
-                         "/logs/slurm-" + job + "_" + std::to_string(point.index) + ".log)";
-        write_point_result(path, result);
+        write_point_result(path, failed_point(point, 1,
+                                              "the Slurm task ended without an outcome (see " +
+                                                  sweep.folder + "/logs/slurm-" + job + "_" +
+                                                  std::to_string(point.index) + ".log)"));
     }
 }
 

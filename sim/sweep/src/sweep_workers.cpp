@@ -62,34 +62,27 @@ std::string last_line(const std::string& path) {
     return last;
 }
 
-// A worker that ended without writing its outcome: crashed or killed.
-void record_lost_worker(const Sweep& sweep, int index, int status) {
+// A worker that ended without writing its outcome, crashed or killed: the failed outcome
+// recorded for it.
+PointResult record_lost_worker(const Sweep& sweep, int index, int status) {
     const SweepPoint& point = sweep.points[static_cast<std::size_t>(index)];
-    PointResult result;
-    result.index = index;
-    result.name = point.name;
-    if (WIFSIGNALED(status)) {
-        result.exit_status = 128 + WTERMSIG(status);
-        result.message = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) +
-                         " (" + strsignal(WTERMSIG(status)) + ")";
-    } else {
-        result.exit_status = WEXITSTATUS(status);
-        result.message = "exit status " + std::to_string(result.exit_status) + ": " +
-                         last_line(point_log_path(sweep, point));
-    }
+    const PointResult result =
+        WIFSIGNALED(status) ? failed_point(point, 128 + WTERMSIG(status),
+                                           "killed by signal " + std::to_string(WTERMSIG(status)) +
+                                               " (" + strsignal(WTERMSIG(status)) + ")")
+                            : failed_point(point, WEXITSTATUS(status),
+                                           "exit status " + std::to_string(WEXITSTATUS(status)) +
+                                               ": " + last_line(point_log_path(sweep, point)));
     write_point_result(point_result_path(sweep, point), result);
+    return result;
 }
 
 // The outcome a finished worker left; for a worker lost without one, a failed one
 // recorded (none while stopping: a stopped worker saved its run to resume).
 std::optional<PointResult> outcome_of(const Sweep& sweep, int index, int status, bool stopping) {
-    const std::string path =
-        point_result_path(sweep, sweep.points[static_cast<std::size_t>(index)]);
-    auto result = read_point_result(path);
-    if (!result && !stopping) {
-        record_lost_worker(sweep, index, status);
-        result = read_point_result(path);
-    }
+    auto result =
+        read_point_result(point_result_path(sweep, sweep.points[static_cast<std::size_t>(index)]));
+    if (!result && !stopping) result = record_lost_worker(sweep, index, status);
     return result;
 }
 

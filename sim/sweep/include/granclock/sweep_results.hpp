@@ -25,6 +25,9 @@ struct PointResult {
     std::uint64_t events = 0;
 };
 
+// The outcome of a point that failed: its process's exit status and what ended it.
+PointResult failed_point(const SweepPoint& point, int exit_status, const std::string& message);
+
 // A point's outcome file: written atomically, so a point either has a whole one or none.
 void write_point_result(const std::string& path, const PointResult& result);
 // The point's outcome, or nothing when its file is missing or unreadable.
