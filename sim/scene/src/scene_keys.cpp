@@ -269,14 +269,17 @@ std::vector<std::pair<std::string, SceneValue>> all_values(const Scene& scene, D
     return values;
 }
 
+// A default as the docs' table writes it: six figures at most ("0.72", "1e+06").
+std::string docs_number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
 std::string default_text(const SceneKey& k) {
     if (!k.default_doc.empty()) return std::string(k.default_doc);
     const SceneValue value = k.get(Scene{});
-    if (const auto* d = std::get_if<double>(&value)) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%g", *d);
-        return text;
-    }
+    if (const auto* d = std::get_if<double>(&value)) return docs_number(*d);
     if (const auto* text = std::get_if<std::string>(&value)) return "`\"" + *text + "\"`";
     return value_text(value);
 }
@@ -332,9 +335,7 @@ std::string drive_rows() {
     for (const DriveInfo* d : drive_catalog())
         for (const DriveParameter& p : d->parameters) {
             if (std::find(keys.begin(), keys.end(), p.key) == keys.end()) keys.push_back(p.key);
-            char fallback[32];
-            std::snprintf(fallback, sizeof fallback, "%g", p.fallback);
-            defaults[p.key].add(d->name, fallback);
+            defaults[p.key].add(d->name, docs_number(p.fallback));
             allowed[p.key].add(
                 d->name, p.smallest > 0 ? std::string(p.zero_allowed ? "0 or " : "") +
                                               ">= " + number_text(p.smallest)
